@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(partfeed VERSION 0.1.0 DESCRIPTION "Designs fences and guillotine traps that orient parts" LANGUAGES CXX)
+
+include(CTest)
+
+set(PARTFEED_IS_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(PARTFEED_IS_TOP_LEVEL ON)
+endif()
+
+option(PARTFEED_BUILD_TESTS "Build the test suite" ${PARTFEED_IS_TOP_LEVEL})
+option(PARTFEED_BUILD_APPS "Build the command-line tools" ON)
+option(PARTFEED_BUILD_BENCH "Build the benchmarks" ${PARTFEED_IS_TOP_LEVEL})
+option(PARTFEED_INSTALL "Generate the install target" ${PARTFEED_IS_TOP_LEVEL})
+option(PARTFEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(PARTFEED_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CGAL's LGPL packages only, so that closed CAD plugins may link partfeed.
+find_package(CGAL 5.0 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
+find_package(nlohmann_json 3.9 REQUIRED)
+if(PARTFEED_BUILD_APPS)
+  find_package(CLI11 2.0 REQUIRED)
+endif()
+
+add_library(partfeed_warnings INTERFACE)
+target_compile_options(partfeed_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+if(PARTFEED_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(PARTFEED_BUILD_TESTS AND BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+if(PARTFEED_BUILD_BENCH)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  add_subdirectory(bench)
+endif()
+
+if(PARTFEED_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/partfeed DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT partfeedTargets NAMESPACE partfeed:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/partfeed)
+  configure_package_config_file(cmake/partfeedConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/partfeedConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/partfeed)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/partfeedConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/partfeedConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/partfeedConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/partfeed)
+endif()

@@ -1,0 +1,3 @@
+add_subdirectory(common)
+add_subdirectory(fence_design)
+add_subdirectory(guillotine_trap)

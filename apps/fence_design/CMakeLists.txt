@@ -1,0 +1,5 @@
+add_executable(fence_design main.cpp)
+target_link_libraries(fence_design PRIVATE partfeed_cli_common partfeed_warnings)
+if(PARTFEED_INSTALL)
+  install(TARGETS fence_design)
+endif()

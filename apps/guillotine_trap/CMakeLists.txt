@@ -1,0 +1,5 @@
+add_executable(guillotine_trap main.cpp)
+target_link_libraries(guillotine_trap PRIVATE partfeed_cli_common partfeed_warnings)
+if(PARTFEED_INSTALL)
+  install(TARGETS guillotine_trap)
+endif()

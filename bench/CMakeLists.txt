@@ -1,0 +1,10 @@
+# Benchmarks are plain programs that print Markdown tables (docs/PERFORMANCE.md).
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE partfeed_io partfeed_core Eigen3::Eigen partfeed_warnings)
+# The report names the build type it was measured in.
+target_compile_definitions(bench_core PRIVATE PARTFEED_BUILD_TYPE="$<CONFIG>")
+
+# Only checks that the benchmark runs; no test ever asserts on a timing.
+if(BUILD_TESTING)
+  add_test(NAME bench_core_smoke COMMAND bench_core --quick)
+endif()

@@ -1,0 +1,465 @@
+// Times the core pipeline on large outlines, stage by stage: parsing part JSON
+// text, constructing a Part (limits, cleaning, simplicity, area, centroid,
+// hull, center-of-mass check), the convex hull alone, and the push function.
+// Prints a Markdown table of medians and a fitted growth exponent per stage
+// (docs/PERFORMANCE.md keeps the latest one).
+//
+// The outlines are generated in memory as JSON text, with the same recipes as
+// scripts/generate_parts.py: a polygonal ellipse with exact decimal
+// coordinates (nearly convex: most vertices are on the hull, the worst case
+// for the push function) and a random star-shaped polygon with integer
+// coordinates (non-convex, a small hull).
+//
+// Usage: bench_core [--quick] [--shape ellipse|star] [--size N] [--repetitions R]
+//   --quick        sizes 10^2 and 10^3, one repetition: a smoke run for ctest.
+//   --shape, --size, --repetitions  one outline only, e.g. under a profiler.
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
+
+#include "partfeed/convex_hull.h"
+#include "partfeed/errors.h"
+#include "partfeed/part.h"
+#include "partfeed/part_reader.h"
+#include "partfeed/push_function.h"
+
+#ifndef PARTFEED_BUILD_TYPE
+#define PARTFEED_BUILD_TYPE "unknown"
+#endif
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Integer_point = std::pair<std::int64_t, std::int64_t>;
+
+constexpr double pi = 3.14159265358979323846;
+
+// Keeps the optimiser from dropping work whose result is otherwise unused.
+volatile std::size_t sink = 0;
+
+// ---------------------------------------------------------------- outlines
+
+struct Outline {
+  std::string shape;
+  std::size_t size = 0;
+  std::string json;
+};
+
+// Consecutive vertices turning strictly counter-clockwise about the origin,
+// winding once, make a simple polygon; rounding must not have broken that.
+void check_star_shaped(const std::vector<Integer_point>& points, const std::string& what) {
+  double turned = 0;
+  for (std::size_t k = 0, n = points.size(); k < n; ++k) {
+    const auto [x0, y0] = points[k];
+    const auto [x1, y1] = points[(k + 1) % n];
+    const std::int64_t cross = x0 * y1 - y0 * x1;
+    if (cross <= 0) throw std::logic_error(what + ": rounding broke the angular order at vertex " + std::to_string(k));
+    turned += std::atan2(static_cast<double>(cross), static_cast<double>(x0 * x1 + y0 * y1));
+  }
+  if (std::abs(turned - 2 * pi) > 1e-6) throw std::logic_error(what + ": the outline does not wind once");
+}
+
+// "-123.456" from -123456 with three decimals.
+void append_decimal(std::string& out, std::int64_t scaled, int decimals) {
+  if (scaled < 0) out += '-';
+  const std::uint64_t magnitude = static_cast<std::uint64_t>(scaled < 0 ? -scaled : scaled);
+  std::uint64_t unit = 1;
+  for (int i = 0; i < decimals; ++i) unit *= 10;
+  out += std::to_string(magnitude / unit);
+  if (decimals == 0) return;
+  std::string fraction = std::to_string(magnitude % unit);
+  out += '.';
+  out.append(static_cast<std::size_t>(decimals) - fraction.size(), '0');
+  out += fraction;
+}
+
+std::string part_json(const std::string& name, const std::vector<Integer_point>& points, int decimals) {
+  std::string json = "{\n  \"name\": \"" + name + "\",\n  \"units\": \"mm\",\n  \"vertices\": [\n";
+  json.reserve(json.size() + points.size() * 32);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    json += "    [";
+    append_decimal(json, points[k].first, decimals);
+    json += ", ";
+    append_decimal(json, points[k].second, decimals);
+    json += k + 1 < points.size() ? "],\n" : "]\n";
+  }
+  json += "  ]\n}\n";
+  return json;
+}
+
+// Semi-axes 1000 and 600 (mm) with three decimals, written as JSON numbers
+// such as 999.980, which the reader takes exactly.
+Outline ellipse(std::size_t n) {
+  constexpr int decimals = 3;
+  constexpr double a = 1000e3, b = 600e3;  // in units of 10^-3
+  std::vector<Integer_point> points;
+  points.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = 2 * pi * static_cast<double>(k) / static_cast<double>(n);
+    points.emplace_back(std::llround(a * std::cos(t)), std::llround(b * std::sin(t)));
+  }
+  const std::string name = "ellipse_" + std::to_string(n);
+  check_star_shaped(points, name);
+  return {"ellipse", n, part_json(name, points, decimals)};
+}
+
+// One angle per sector, jittered; radii uniform in [R/2, R]; integer
+// coordinates. A fixed seed makes every run time the same outlines.
+Outline star(std::size_t n) {
+  constexpr double radius = 1e8;
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double sector = 2 * pi / static_cast<double>(n);
+  std::vector<Integer_point> points;
+  points.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = sector * (static_cast<double>(k) + 0.9 * unit(random));
+    const double r = radius * (0.5 + 0.5 * unit(random));
+    points.emplace_back(std::llround(r * std::cos(angle)), std::llround(r * std::sin(angle)));
+  }
+  const std::string name = "star_" + std::to_string(n);
+  check_star_shaped(points, name);
+  return {"star", n, part_json(name, points, 0)};
+}
+
+// ---------------------------------------------------------------- timing
+
+struct Stage {
+  const char* name;
+};
+constexpr Stage stages[] = {{"parse JSON"}, {"Part"}, {"convex_hull"}, {"Push_function"}};
+constexpr std::size_t stage_count = sizeof(stages) / sizeof(stages[0]);
+
+struct Result {
+  std::string shape;
+  std::size_t size = 0;
+  std::size_t hull_size = 0;
+  std::size_t stable_count = 0;
+  int symmetry_order = 1;
+  double seconds[stage_count] = {};  // medians
+  double total() const { return seconds[0] + seconds[1] + seconds[3]; }  // the hull is inside Part
+};
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t m = values.size() / 2;
+  return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
+// Median wall time of `timed`, run `repetitions` times; `prepare` runs before
+// each repetition outside the clock (copies the input that `timed` consumes).
+// Wall and processor time over every timed run: wall time well above
+// processor time means other programs competed for the CPU.
+double total_wall_seconds = 0;
+double total_cpu_seconds = 0;
+
+double median_seconds(int repetitions, const std::function<void()>& prepare, const std::function<void()>& timed) {
+  std::vector<double> times;
+  for (int r = 0; r < repetitions; ++r) {
+    prepare();
+    const std::clock_t cpu_start = std::clock();
+    const auto start = Clock::now();
+    timed();
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    total_cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    total_wall_seconds += wall;
+    times.push_back(wall);
+  }
+  return median(times);
+}
+
+Result measure(const Outline& outline, int repetitions) {
+  Result result;
+  result.shape = outline.shape;
+  result.size = outline.size;
+  const auto nothing = [] {};
+
+  partfeed::Part_description description;
+  result.seconds[0] = median_seconds(repetitions, nothing, [&] {
+    description = partfeed::parse_part_json(outline.json, outline.shape + ".json");
+    sink = sink + description.vertices.size();
+  });
+  if (description.vertices.size() != outline.size) throw std::logic_error(outline.shape + ": vertices lost in parsing");
+
+  std::vector<partfeed::Rational_point> input;
+  std::optional<partfeed::Part> part;
+  result.seconds[1] = median_seconds(
+      repetitions, [&] { input = description.vertices; part.reset(); },
+      [&] {
+        part.emplace(std::move(input), description.center_of_mass, description.name);
+        sink = sink + part->hull().size();
+      });
+
+  result.seconds[2] = median_seconds(repetitions, nothing, [&] {
+    const std::vector<partfeed::Rational_point> hull = partfeed::convex_hull(description.vertices);
+    sink = sink + hull.size();
+  });
+
+  std::optional<partfeed::Push_function> push;
+  result.seconds[3] = median_seconds(
+      repetitions, [&] { push.reset(); },
+      [&] {
+        push.emplace(*part);
+        sink = sink + push->size();
+      });
+
+  result.hull_size = part->hull().size();
+  result.stable_count = push->size();
+  result.symmetry_order = push->symmetry_order();
+  return result;
+}
+
+// Least-squares slope of log(time) against log(size): t ~ n^slope.
+double growth_exponent(const std::vector<Result>& results, const std::string& shape, std::size_t stage) {
+  std::vector<const Result*> rows;
+  for (const auto& r : results)
+    if (r.shape == shape) rows.push_back(&r);
+  if (rows.size() < 2) return NAN;
+  Eigen::MatrixXd design(static_cast<Eigen::Index>(rows.size()), 2);
+  Eigen::VectorXd log_time(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    const double seconds = stage < stage_count ? rows[i]->seconds[stage] : rows[i]->total();
+    design(row, 0) = std::log(static_cast<double>(rows[i]->size));
+    design(row, 1) = 1.0;
+    log_time(row) = std::log(std::max(seconds, 1e-9));
+  }
+  const Eigen::Vector2d fit = design.colPivHouseholderQr().solve(log_time);
+  return fit(0);
+}
+
+// ---------------------------------------------------------------- machine
+
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.compare(0, 10, "model name") != 0) continue;
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) break;
+    const std::size_t begin = line.find_first_not_of(" \t", colon + 1);
+    return begin == std::string::npos ? "unknown" : line.substr(begin);
+  }
+  return "unknown";
+}
+
+// What nproc prints: the CPUs this process may run on.
+unsigned available_cpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+#endif
+  return std::thread::hardware_concurrency();
+}
+
+std::string compiler() {
+#if defined(__clang__)
+  return std::string("Clang ") + __VERSION__;
+#elif defined(__GNUC__)
+  return std::string("GCC ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+std::string load_average() {
+  std::ifstream loadavg("/proc/loadavg");
+  double one_minute = 0;
+  if (!(loadavg >> one_minute)) return "unknown";
+  char text[16];
+  std::snprintf(text, sizeof(text), "%.2f", one_minute);
+  return text;
+}
+
+std::string utc_date() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return text;
+}
+
+// ---------------------------------------------------------------- output
+
+std::string milliseconds(double seconds) {
+  const double ms = seconds * 1e3;
+  char text[32];
+  if (ms >= 100)
+    std::snprintf(text, sizeof(text), "%.0f", ms);
+  else if (ms >= 10)
+    std::snprintf(text, sizeof(text), "%.1f", ms);
+  else if (ms >= 1)
+    std::snprintf(text, sizeof(text), "%.2f", ms);
+  else
+    std::snprintf(text, sizeof(text), "%.3f", ms);
+  return text;
+}
+
+std::string exponent_text(double exponent) {
+  if (std::isnan(exponent)) return "–";
+  char text[16];
+  std::snprintf(text, sizeof(text), "%.2f", exponent);
+  return text;
+}
+
+std::string power_of_ten(std::size_t n) {
+  int e = 0;
+  std::size_t m = n;
+  while (m >= 10 && m % 10 == 0) {
+    m /= 10;
+    ++e;
+  }
+  return m == 1 && e > 0 ? "10^" + std::to_string(e) : std::to_string(n);
+}
+
+void print_report(const std::vector<Result>& results, const std::vector<std::size_t>& sizes,
+                  const std::vector<int>& repetitions, const std::string& command, const std::string& load_before) {
+  std::ostream& out = std::cout;
+  out << "## Core: loading and analysis\n\n";
+  out << "- Machine: " << cpu_model() << ", " << available_cpus() << " CPUs (one thread used); load average "
+      << load_before << " before the run, " << load_average() << " after\n";
+  out << "- Compiler: " << compiler() << "; build type " << PARTFEED_BUILD_TYPE
+#ifdef NDEBUG
+      << " (NDEBUG)\n";
+#else
+      << " (assertions on)\n";
+#endif
+  out << "- Date: " << utc_date() << "\n";
+  out << "- Command: `" << command << "`\n";
+  out << "- Median of ";
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    out << (i ? ", " : "") << repetitions[i] << " run" << (repetitions[i] == 1 ? "" : "s") << " at "
+        << power_of_ten(sizes[i]);
+  out << " vertices; wall-clock times in milliseconds.\n";
+  if (total_wall_seconds > 1.2 * total_cpu_seconds) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "- **Busy machine**: the timed runs took %.0f%% more wall-clock time than processor time; "
+                  "the figures are inflated.\n",
+                  100.0 * (total_wall_seconds / total_cpu_seconds - 1.0));
+    out << text;
+  }
+  out << "\n";
+
+  out << "Stages: *parse JSON* is `parse_part_json` on the file's text; *Part* is the `Part` constructor (limits, "
+         "cleaning, simplicity, area and centroid, hull, center-of-mass check); *convex_hull* is the hull alone, "
+         "also included in *Part*; *Push_function* is its constructor. *Load + analyse* = parse JSON + Part + "
+         "Push_function. The growth exponent is the least-squares slope of log time against log vertices.\n\n";
+
+  out << "| outline | vertices | hull | stable | parse JSON | Part | convex_hull | Push_function | load + analyse |\n";
+  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::vector<std::string> shapes;
+  for (const auto& r : results)
+    if (std::find(shapes.begin(), shapes.end(), r.shape) == shapes.end()) shapes.push_back(r.shape);
+  for (const auto& shape : shapes) {
+    for (const auto& r : results) {
+      if (r.shape != shape) continue;
+      out << "| " << r.shape << " | " << power_of_ten(r.size) << " | " << r.hull_size << " | " << r.stable_count;
+      if (r.symmetry_order > 1) out << " (" << r.symmetry_order << "-fold)";
+      out << " | ";
+      for (std::size_t s = 0; s < stage_count; ++s) out << milliseconds(r.seconds[s]) << " | ";
+      out << milliseconds(r.total()) << " |\n";
+    }
+    out << "| " << shape << " | *growth exponent* | | | ";
+    for (std::size_t s = 0; s <= stage_count; ++s) out << "*" << exponent_text(growth_exponent(results, shape, s)) << "* | ";
+    out << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string only_shape;
+  std::size_t only_size = 0;
+  int only_repetitions = 0;
+  std::string command = "bench_core";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    command += " " + arg;
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      command += " " + std::string(argv[i + 1]);
+      return argv[++i];
+    };
+    try {
+      if (arg == "--quick") {
+        quick = true;
+      } else if (arg == "--shape") {
+        only_shape = value();
+        if (only_shape != "ellipse" && only_shape != "star") throw std::invalid_argument("--shape is ellipse or star");
+      } else if (arg == "--size") {
+        only_size = std::stoul(value());
+        if (only_size < 3) throw std::invalid_argument("--size is at least 3");
+      } else if (arg == "--repetitions") {
+        only_repetitions = std::stoi(value());
+        if (only_repetitions < 1) throw std::invalid_argument("--repetitions is at least 1");
+      } else if (arg == "--help" || arg == "-h") {
+        std::cout << "Usage: bench_core [--quick] [--shape ellipse|star] [--size N] [--repetitions R]\n"
+                     "Times parsing, Part construction, convex hull and push function on polygonal ellipses and\n"
+                     "random star-shaped parts of 10^2 to 10^5 vertices; prints a Markdown table.\n"
+                     "  --quick          sizes 10^2 and 10^3, one repetition (a smoke run)\n"
+                     "  --shape S        only ellipse or only star outlines\n"
+                     "  --size N         only outlines of N vertices\n"
+                     "  --repetitions R  R runs per stage instead of the default for the size\n";
+        return 0;
+      } else {
+        throw std::invalid_argument("unknown option " + arg + " (try --help)");
+      }
+    } catch (const std::exception& error) {  // std::stoul's own errors too
+      std::cerr << "bench_core: " << arg << ": " << error.what() << "\n";
+      return 2;
+    }
+  }
+
+  std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{100, 1000}
+                                         : std::vector<std::size_t>{100, 1000, 10000, 100000};
+  std::vector<int> repetitions = quick ? std::vector<int>{1, 1} : std::vector<int>{21, 11, 7, 5};
+  if (only_size != 0) {
+    const auto known = std::find(sizes.begin(), sizes.end(), only_size);
+    const int default_repetitions = known != sizes.end() ? repetitions[static_cast<std::size_t>(known - sizes.begin())] : 3;
+    sizes = {only_size};
+    repetitions = {default_repetitions};
+  }
+  if (only_repetitions != 0) std::fill(repetitions.begin(), repetitions.end(), only_repetitions);
+
+  const std::string load_before = load_average();
+  try {
+    std::vector<Result> results;
+    const std::pair<std::string, Outline (*)(std::size_t)> makers[] = {{"ellipse", ellipse}, {"star", star}};
+    for (const auto& [shape, make] : makers) {
+      if (!only_shape.empty() && shape != only_shape) continue;
+      for (std::size_t i = 0; i < sizes.size(); ++i) {
+        const Outline outline = make(sizes[i]);
+        results.push_back(measure(outline, repetitions[i]));
+        std::cerr << "bench_core: " << outline.shape << " " << sizes[i] << " done\n";
+      }
+    }
+    print_report(results, sizes, repetitions, command, load_before);
+  } catch (const std::exception& error) {
+    std::cerr << "bench_core: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+#pragma once
+// Arcs of the circle of directions, counter-clockwise from `begin` to `end`,
+// with exact end points.
+
+#include "partfeed/direction.h"
+
+namespace partfeed {
+
+class Arc {
+ public:
+  // Which end points belong to the arc. Basins are half-open [begin, end).
+  enum class Ends { open, closed_begin, closed };
+
+  // The arc counter-clockwise from `begin` to `end`. When begin == end the arc
+  // is the single point (Ends::closed) or the whole circle starting at
+  // `begin` (Ends::closed_begin); an open arc with begin == end is the circle
+  // minus that point.
+  Arc(Direction begin, Direction end, Ends ends = Ends::closed_begin);
+  static Arc full_circle(const Direction& start = Direction());
+
+  const Direction& begin() const { return begin_; }
+  const Direction& end() const { return end_; }
+  Ends ends() const { return ends_; }
+  bool is_full_circle() const;
+  bool is_point() const;
+
+  bool contains(const Direction& theta) const;
+  // Counter-clockwise extent in degrees, in [0, 360].
+  double width_degrees() const;
+
+ private:
+  Direction begin_;
+  Direction end_;
+  Ends ends_;
+};
+
+}  // namespace partfeed

@@ -1,0 +1,26 @@
+#pragma once
+// Exact convex hull (Andrew's monotone chain with exact orientation predicates).
+
+#include <cstddef>
+#include <vector>
+
+#include "partfeed/rational.h"
+
+namespace partfeed {
+
+// The strictly convex hull of `points`, counter-clockwise, starting from the
+// lowest point (leftmost among the lowest); collinear points are dropped.
+// Fewer than three points in general position give the points' extreme ones
+// (0, 1 or 2 points).
+std::vector<Rational_point> convex_hull(const std::vector<Rational_point>& points);
+
+// Where `point` lies with respect to `hull`, a strictly convex polygon in
+// counter-clockwise order (as convex_hull returns it). For on_boundary,
+// `edge` is the index i of the hull edge from hull[i] to hull[i + 1].
+struct Hull_location {
+  enum class Kind { inside, on_boundary, outside } kind;
+  std::size_t edge = 0;
+};
+Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Rational_point& point);
+
+}  // namespace partfeed

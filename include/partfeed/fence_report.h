@@ -1,0 +1,22 @@
+#pragma once
+// Fence designs as people and programs read them: a table, and one line of
+// JSON in the belt frame of MODEL.md section 3.
+
+#include <optional>
+#include <string>
+
+#include "partfeed/fence_design.h"
+#include "partfeed/part.h"
+#include "partfeed/push_function.h"
+
+namespace partfeed {
+
+std::string fence_design_text(const Part& part, const Push_function& push, const Fence_design& design,
+                              const std::optional<Fence_noise_result>& noise = std::nullopt, double noise_sigma_degrees = 0);
+
+// {"part": NAME, "status": "designed" | "no_design", "fences": [...],
+//  "final": {...}, "verified": true, ...} on one line.
+std::string fence_design_json(const Part& part, const Push_function& push, const Fence_design& design,
+                              const std::optional<Fence_noise_result>& noise = std::nullopt, double noise_sigma_degrees = 0);
+
+}  // namespace partfeed

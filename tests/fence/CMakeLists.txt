@@ -1,0 +1,5 @@
+# Property tests: the fence designer against an independent brute-force
+# oracle (fence_oracle.cpp: a breadth-first search over resting sets with push
+# directions on a fine grid; belt_simulation.cpp: a sampled belt simulation
+# with perturbed fences), written from MODEL.md sections 2, 3 and 5 only.
+partfeed_add_test(test_fence_properties SOURCES test_fence_properties.cpp fence_oracle.cpp belt_simulation.cpp LIBRARIES partfeed_fence)

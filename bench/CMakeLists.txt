@@ -8,3 +8,11 @@ target_compile_definitions(bench_core PRIVATE PARTFEED_BUILD_TYPE="$<CONFIG>")
 if(BUILD_TESTING)
   add_test(NAME bench_core_smoke COMMAND bench_core --quick)
 endif()
+
+add_executable(bench_fence bench_fence.cpp)
+target_link_libraries(bench_fence PRIVATE partfeed_fence partfeed_io partfeed_core Eigen3::Eigen partfeed_warnings)
+target_compile_definitions(bench_fence PRIVATE PARTFEED_BUILD_TYPE="$<CONFIG>"
+                                               PARTFEED_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+if(BUILD_TESTING)
+  add_test(NAME bench_fence_smoke COMMAND bench_fence --quick)
+endif()

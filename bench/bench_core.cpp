@@ -146,11 +146,8 @@ Outline star(std::size_t n) {
 
 // ---------------------------------------------------------------- timing
 
-struct Stage {
-  const char* name;
-};
-constexpr Stage stages[] = {{"parse JSON"}, {"Part"}, {"convex_hull"}, {"Push_function"}};
-constexpr std::size_t stage_count = sizeof(stages) / sizeof(stages[0]);
+// The timed stages, in table order.
+enum Stage : std::size_t { parse_stage, part_stage, hull_stage, push_stage, stage_count };
 
 struct Result {
   std::string shape;
@@ -159,7 +156,7 @@ struct Result {
   std::size_t stable_count = 0;
   int symmetry_order = 1;
   double seconds[stage_count] = {};  // medians
-  double total() const { return seconds[0] + seconds[1] + seconds[3]; }  // the hull is inside Part
+  double total() const { return seconds[parse_stage] + seconds[part_stage] + seconds[push_stage]; }  // the hull is inside Part
 };
 
 double median(std::vector<double> values) {
@@ -168,12 +165,13 @@ double median(std::vector<double> values) {
   return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
 }
 
-// Median wall time of `timed`, run `repetitions` times; `prepare` runs before
-// each repetition outside the clock (copies the input that `timed` consumes).
 // Wall and processor time over every timed run: wall time well above
 // processor time means other programs competed for the CPU.
 double total_wall_seconds = 0;
 double total_cpu_seconds = 0;
+
+// Median wall time of `timed`, run `repetitions` times; `prepare` runs before
+// each repetition, off the clock.
 
 double median_seconds(int repetitions, const std::function<void()>& prepare, const std::function<void()>& timed) {
   std::vector<double> times;
@@ -194,31 +192,36 @@ Result measure(const Outline& outline, int repetitions) {
   Result result;
   result.shape = outline.shape;
   result.size = outline.size;
-  const auto nothing = [] {};
 
+  // Each stage's previous result is destroyed in `prepare`, off the clock.
   partfeed::Part_description description;
-  result.seconds[0] = median_seconds(repetitions, nothing, [&] {
-    description = partfeed::parse_part_json(outline.json, outline.shape + ".json");
-    sink = sink + description.vertices.size();
-  });
+  result.seconds[parse_stage] = median_seconds(
+      repetitions, [&] { description = partfeed::Part_description(); },
+      [&] {
+        description = partfeed::parse_part_json(outline.json, outline.shape + ".json");
+        sink = sink + description.vertices.size();
+      });
   if (description.vertices.size() != outline.size) throw std::logic_error(outline.shape + ": vertices lost in parsing");
 
   std::vector<partfeed::Rational_point> input;
   std::optional<partfeed::Part> part;
-  result.seconds[1] = median_seconds(
+  result.seconds[part_stage] = median_seconds(
       repetitions, [&] { input = description.vertices; part.reset(); },
       [&] {
         part.emplace(std::move(input), description.center_of_mass, description.name);
         sink = sink + part->hull().size();
       });
 
-  result.seconds[2] = median_seconds(repetitions, nothing, [&] {
-    const std::vector<partfeed::Rational_point> hull = partfeed::convex_hull(description.vertices);
-    sink = sink + hull.size();
-  });
+  std::vector<partfeed::Rational_point> hull;
+  result.seconds[hull_stage] = median_seconds(
+      repetitions, [&] { hull = {}; },
+      [&] {
+        hull = partfeed::convex_hull(description.vertices);
+        sink = sink + hull.size();
+      });
 
   std::optional<partfeed::Push_function> push;
-  result.seconds[3] = median_seconds(
+  result.seconds[push_stage] = median_seconds(
       repetitions, [&] { push.reset(); },
       [&] {
         push.emplace(*part);

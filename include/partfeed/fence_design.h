@@ -37,7 +37,7 @@ struct Fence_options {
   double min_tolerance_degrees = 0;
   // Bottleneck optimisation stops when the best achievable smallest
   // tolerance/margin is known to within this.
-  double optimisation_precision_degrees = 1e-6;
+  double optimisation_precision_degrees = 1e-4;
   // Search limits: reported, never exceeded silently.
   std::size_t max_fences = 64;
   std::size_t max_states = 20'000'000;
@@ -63,7 +63,10 @@ struct Fence {
   // Smallest basin margin, on the side the tail turns the part, of the
   // edges that can rest on this fence (no tails in a push plan: 0).
   double tail_margin_degrees = 0;
-  std::vector<int> resting_orientations;  // 1-based stable orientations that can rest on it
+  // 1-based stable orientations that can rest on this fence for some setting
+  // of every fence inside its admissible interval (a superset of those at
+  // the angles as set).
+  std::vector<int> resting_orientations;
 };
 
 struct Fence_verification {
@@ -76,7 +79,8 @@ struct Fence_verification {
 struct Fence_search_statistics {
   std::size_t searches = 0;        // breadth-first searches run (bottleneck optimisation)
   std::size_t states_expanded = 0;
-  std::size_t layers = 0;
+  std::size_t layers = 0;            // deepest search
+  std::size_t exact_decisions = 0;   // close calls decided in exact arithmetic
 };
 
 struct Fence_design {

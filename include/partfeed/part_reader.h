@@ -1,7 +1,9 @@
 #pragma once
-// Part files: JSON (docs/FORMATS.md) and WKT POLYGON. Coordinates are read
-// from their text exactly; nothing passes through binary floating point.
+// Part files: JSON and WKT POLYGON (both described in docs/FORMATS.md).
+// Coordinates are read from their text exactly; nothing passes through binary
+// floating point. The part readers' messages start with the file name.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,26 +23,37 @@ struct Part_description {
 };
 
 // An exact rational from text: an integer ("-12"), a decimal with optional
-// exponent ("0.1", "2.5e-3"), or a fraction ("3/8", "-7/2"). Throws
-// Parse_error for anything else, and Limit_exceeded when the value would need
-// more than `max_bits` bits.
+// exponent ("0.1", ".5", "5.", "2.5e-3"), or a fraction ("3/8", "-7/2"; a sign
+// only before p). Throws Parse_error for anything else (white space, "nan",
+// "inf", "0x10", "1/0", ...), quoting the text. Throws Limit_exceeded for an
+// exponent beyond +-100000, or when the value (a fraction: p and q as written)
+// needs more than `max_bits` numerator plus denominator bits; both are decided
+// from the digit counts before any large number is built.
 Rational parse_rational(const std::string& text, std::size_t max_bits = Part_limits().max_coordinate_bits);
 
-// Parse JSON part text. `source` names the file in messages. Errors name the
-// JSON path, e.g. "vertices[3][1]". Throws Parse_error or Limit_exceeded.
+// Parse JSON part text. `source` names the file in messages and gives the
+// default name (its stem). Errors name the JSON path, e.g. "vertices[3][1]".
+// Unknown top-level keys are not errors but warnings. Throws Parse_error, or
+// Limit_exceeded (checked while reading, so an oversized file is refused
+// before it is stored).
 Part_description parse_part_json(const std::string& text, const std::string& source,
                                  const Part_limits& limits = Part_limits());
 
-// Parse WKT "POLYGON((x y, x y, ...))" text (outer ring only; a closing
-// repeat of the first vertex is dropped). Throws Parse_error.
+// Parse WKT "POLYGON((x y, x y, ...))" text (outer ring only: holes are
+// refused; a closing repeat of the first vertex is dropped). The name is the
+// stem of `source`. Errors give the character offset. Throws Parse_error or
+// Limit_exceeded.
 Part_description parse_part_wkt(const std::string& text, const std::string& source,
                                 const Part_limits& limits = Part_limits());
 
 // Reads a file: WKT when its first non-blank text is "POLYGON" (any case),
-// JSON otherwise. Throws Parse_error for missing, unreadable or malformed files.
+// JSON otherwise. Throws Parse_error for missing, unreadable or malformed
+// files and directories, Limit_exceeded beyond `limits`.
 Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
 
-// read_part_description, then the Part (throws Invalid_part for bad geometry).
+// read_part_description, then the Part (throws Invalid_part for bad geometry,
+// its message prefixed with the path). The description's units and warnings
+// are not kept; call read_part_description to report them.
 Part load_part(const std::string& path, const Part_limits& limits = Part_limits());
 
 }  // namespace partfeed

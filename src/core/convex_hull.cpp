@@ -3,18 +3,20 @@
 #include <algorithm>
 #include <numeric>
 
-#include "core/exact_kernel.h"
+#include "core/hull_kernel.h"
 
 namespace partfeed {
 
-namespace {
+namespace exact {
 
-// Andrew's monotone chain over indices, so that the output copies the input's
-// exact coordinates instead of converting back from the kernel.
-std::vector<std::size_t> hull_indices(const std::vector<exact::Point>& points) {
+// Andrew's monotone chain over indices, so that callers copy their own exact
+// coordinates instead of converting back from the kernel.
+std::vector<std::size_t> hull_indices(const std::vector<Point>& points) {
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+  // stable_sort: std::sort degrades to heapsort on outlines already sorted
+  // around an ellipse, at five times the comparisons.
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return CGAL::compare_xy(points[a], points[b]) == CGAL::SMALLER;
   });
   order.erase(std::unique(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] == points[b]; }),
@@ -28,52 +30,33 @@ std::vector<std::size_t> hull_indices(const std::vector<exact::Point>& points) {
       --k;
     chain[k++] = point;
   };
-  for (std::size_t i : order) keep_left_turns(i, 0);             // lower hull
+  for (std::size_t i : order) keep_left_turns(i, 0);  // lower hull
   const std::size_t lower_size = k - 1;
   for (std::size_t j = order.size() - 1; j-- > 0;) keep_left_turns(order[j], lower_size);  // upper hull
   chain.resize(k - 1);  // the last point repeats the first
-  if (chain.size() < 3) {
-    // All points collinear: the two extreme points.
-    return {order.front(), order.back()};
-  }
+  if (chain.size() < 3) return {order.front(), order.back()};  // all points collinear
+
+  auto lowest = std::min_element(chain.begin(), chain.end(), [&](std::size_t a, std::size_t b) {
+    return CGAL::compare_yx(points[a], points[b]) == CGAL::SMALLER;
+  });
+  std::rotate(chain.begin(), lowest, chain.end());
   return chain;
 }
 
-}  // namespace
-
-std::vector<Rational_point> convex_hull(const std::vector<Rational_point>& points) {
-  std::vector<exact::Point> kernel_points;
-  kernel_points.reserve(points.size());
-  for (const auto& p : points) kernel_points.push_back(exact::to_point(p));
-  std::vector<std::size_t> indices = hull_indices(kernel_points);
-
-  // Start from the lowest point, leftmost among the lowest.
-  auto lowest = std::min_element(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
-    return CGAL::compare_yx(kernel_points[a], kernel_points[b]) == CGAL::SMALLER;
-  });
-  std::rotate(indices.begin(), lowest, indices.end());
-
-  std::vector<Rational_point> hull;
-  hull.reserve(indices.size());
-  for (std::size_t i : indices) hull.push_back(points[i]);
-  return hull;
-}
-
-Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Rational_point& point) {
-  const exact::Point p = exact::to_point(point);
+Hull_location locate_in_convex(const std::vector<Point>& hull, const Point& p) {
   const std::size_t n = hull.size();
   if (n < 3) return {Hull_location::Kind::outside};
   Hull_location result{Hull_location::Kind::inside};
   for (std::size_t i = 0; i < n; ++i) {
-    const exact::Point a = exact::to_point(hull[i]);
-    const exact::Point b = exact::to_point(hull[(i + 1) % n]);
+    const Point& a = hull[i];
+    const Point& b = hull[(i + 1) % n];
     switch (CGAL::orientation(a, b, p)) {
       case CGAL::RIGHT_TURN:
         return {Hull_location::Kind::outside};
       case CGAL::COLLINEAR:
-        // On the edge's line and left of every other edge so far; it is on the
-        // boundary if it lies between the end points, else outside.
-        if (!exact::Segment(a, b).has_on(p)) return {Hull_location::Kind::outside};
+        // On this edge's line and left of the edges so far: on the boundary
+        // if between the end points, else outside the convex polygon.
+        if (!Segment(a, b).has_on(p)) return {Hull_location::Kind::outside};
         result = {Hull_location::Kind::on_boundary, i};
         break;
       default:
@@ -81,6 +64,31 @@ Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Ra
     }
   }
   return result;
+}
+
+}  // namespace exact
+
+namespace {
+
+std::vector<exact::Point> kernel_points(const std::vector<Rational_point>& points) {
+  std::vector<exact::Point> result;
+  result.reserve(points.size());
+  for (const auto& p : points) result.push_back(exact::to_point(p));
+  return result;
+}
+
+}  // namespace
+
+std::vector<Rational_point> convex_hull(const std::vector<Rational_point>& points) {
+  std::vector<Rational_point> hull;
+  const std::vector<std::size_t> indices = exact::hull_indices(kernel_points(points));
+  hull.reserve(indices.size());
+  for (std::size_t i : indices) hull.push_back(points[i]);
+  return hull;
+}
+
+Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Rational_point& point) {
+  return exact::locate_in_convex(kernel_points(hull), exact::to_point(point));
 }
 
 }  // namespace partfeed

@@ -1,5 +1,6 @@
 #include "partfeed/direction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <stdexcept>
@@ -116,12 +117,22 @@ Rational Direction::y() const {
 
 double Direction::radians() const {
   const auto& d = Access::get(*this);
-  // Scale to avoid overflow of huge rationals before atan2.
-  Rational x = exact::to_rational(d.dx()), y = exact::to_rational(d.dy());
+  // The kernel's interval approximation is tight for all but huge, tiny or
+  // deeply computed coordinates; only those pay for exact evaluation.
+  const auto ix = CGAL::to_interval(d.dx());
+  const auto iy = CGAL::to_interval(d.dy());
+  auto tight = [](const std::pair<double, double>& i) {
+    return std::isfinite(i.first) && std::isfinite(i.second) &&
+           i.second - i.first <= 1e-13 * std::max(std::abs(i.first), std::abs(i.second));
+  };
   double angle;
-  {
-    Rational ax = abs(x), ay = abs(y);
-    Rational big = ax > ay ? ax : ay;
+  if (tight(ix) && tight(iy)) {
+    angle = std::atan2(0.5 * (iy.first + iy.second), 0.5 * (ix.first + ix.second));
+  } else {
+    // Scale exactly before converting, so that huge or tiny rationals do not
+    // overflow or underflow.
+    const Rational x = exact::to_rational(d.dx()), y = exact::to_rational(d.dy());
+    const Rational big = abs(x) > abs(y) ? Rational(abs(x)) : Rational(abs(y));
     angle = std::atan2(Rational(y / big).get_d(), Rational(x / big).get_d());
   }
   if (angle < 0) angle += 2 * M_PI;

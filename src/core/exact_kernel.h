@@ -16,7 +16,12 @@ using Vector = Kernel::Vector_2;
 using Segment = Kernel::Segment_2;
 using Kernel_direction = Kernel::Direction_2;
 
-inline FT to_ft(const Rational& q) { return FT(q); }
+// Integers below 2^53 enter the kernel as exact doubles: far cheaper than a
+// rational, which the kernel must also convert to an interval.
+inline FT to_ft(const Rational& q) {
+  if (q.get_den() == 1 && mpz_sizeinbase(q.get_num_mpz_t(), 2) <= 53) return FT(q.get_d());
+  return FT(q);
+}
 inline Point to_point(const Rational_point& p) { return Point(to_ft(p.x), to_ft(p.y)); }
 
 Rational to_rational(const FT& value);

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "core/exact_kernel.h"
+#include "core/hull_kernel.h"
 #include "partfeed/errors.h"
 
 namespace partfeed {
@@ -17,34 +17,67 @@ std::string point_text(const Rational_point& p) { return "(" + p.x.get_str() + "
 
 std::string vertex_text(std::size_t input_index) { return "vertex " + std::to_string(input_index); }
 
-std::string edge_text(const Cleaned_outline& o, std::size_t i) {
-  const std::size_t j = (i + 1) % o.vertices.size();
-  return "edge " + std::to_string(o.input_indices[i]) + "-" + std::to_string(o.input_indices[j]);
+// The outline as the checks see it: input indices of the vertices still in
+// play, and the kernel points of the whole input.
+struct Working_outline {
+  const std::vector<Rational_point>& input;
+  const std::vector<exact::Point>& points;
+  std::vector<std::size_t> kept;
+
+  std::size_t size() const { return kept.size(); }
+  const exact::Point& point(std::size_t i) const { return points[kept[i]]; }
+  const Rational_point& vertex(std::size_t i) const { return input[kept[i]]; }
+};
+
+std::string edge_text(const Working_outline& o, std::size_t i) {
+  const std::size_t j = (i + 1) % o.size();
+  return "edge " + std::to_string(o.kept[i]) + "-" + std::to_string(o.kept[j]);
 }
 
-// Removes cyclically repeated consecutive vertices.
-Cleaned_outline without_repeats(const std::vector<Rational_point>& outline) {
-  Cleaned_outline result;
-  for (std::size_t i = 0; i < outline.size(); ++i) {
-    if (!result.vertices.empty() && result.vertices.back() == outline[i]) continue;
-    result.vertices.push_back(outline[i]);
-    result.input_indices.push_back(i);
-  }
-  while (result.vertices.size() > 1 && result.vertices.back() == result.vertices.front()) {
-    result.vertices.pop_back();
-    result.input_indices.pop_back();
-  }
-  return result;
+// The least common multiple of the denominators, when it is small enough to
+// keep the scaled coordinates cheap; else 1.
+Rational common_scale(const std::vector<Rational_point>& outline) {
+  mpz_class scale = 1;
+  for (const auto& p : outline)
+    for (const Rational* c : {&p.x, &p.y}) {
+      if (c->get_den() == 1) continue;
+      mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), c->get_den_mpz_t());
+      if (mpz_sizeinbase(scale.get_mpz_t(), 2) > 256) return 1;
+    }
+  return Rational(scale);
 }
 
-std::size_t distinct_count(std::vector<Rational_point> points) {
-  std::sort(points.begin(), points.end(), [](const Rational_point& a, const Rational_point& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
+exact::Point scaled_point(const Rational_point& p, const Rational& scale) {
+  return {exact::to_ft(Rational(p.x * scale)), exact::to_ft(Rational(p.y * scale))};
+}
+
+std::vector<exact::Point> kernel_points(const std::vector<Rational_point>& outline, const Rational& scale) {
+  std::vector<exact::Point> points;
+  points.reserve(outline.size());
+  for (const auto& p : outline) points.push_back(scaled_point(p, scale));
+  return points;
+}
+
+// Input indices without cyclically repeated consecutive vertices.
+std::vector<std::size_t> without_repeats(const std::vector<exact::Point>& points) {
+  std::vector<std::size_t> kept;
+  kept.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!kept.empty() && points[kept.back()] == points[i]) continue;
+    kept.push_back(i);
+  }
+  while (kept.size() > 1 && points[kept.back()] == points[kept.front()]) kept.pop_back();
+  return kept;
+}
+
+std::size_t distinct_count(std::vector<exact::Point> points) {
+  std::sort(points.begin(), points.end(), [](const exact::Point& a, const exact::Point& b) {
+    return CGAL::compare_xy(a, b) == CGAL::SMALLER;
   });
   return static_cast<std::size_t>(std::unique(points.begin(), points.end()) - points.begin());
 }
 
-[[noreturn]] void throw_degenerate(const std::vector<Rational_point>& points) {
+[[noreturn]] void throw_degenerate(const std::vector<exact::Point>& points) {
   const std::size_t distinct = distinct_count(points);
   if (distinct < 3)
     throw Invalid_part("the outline has " + std::to_string(distinct) + " distinct vertices; a part needs at least three");
@@ -64,17 +97,14 @@ Turn turn_at(const exact::Point& a, const exact::Point& b, const exact::Point& c
   }
 }
 
-}  // namespace
-
-Cleaned_outline clean_outline(const std::vector<Rational_point>& outline) {
-  Cleaned_outline distinct = without_repeats(outline);
-  if (distinct.vertices.size() < 3)
-    throw Invalid_part("the outline has " + std::to_string(distinct.vertices.size()) +
-                       " distinct vertices; a part needs at least three");
-
+// Removes straight-on vertices; throws for degenerate outlines and spikes.
+void clean(Working_outline& outline) {
+  Working_outline distinct{outline.input, outline.points, without_repeats(outline.points)};
+  if (distinct.size() < 3)
+    throw Invalid_part("the outline has " + std::to_string(distinct.size()) + " distinct vertices; a part needs at least three");
   std::vector<exact::Point> points;
-  points.reserve(distinct.vertices.size());
-  for (const auto& v : distinct.vertices) points.push_back(exact::to_point(v));
+  points.reserve(distinct.size());
+  for (std::size_t i = 0; i < distinct.size(); ++i) points.push_back(distinct.point(i));
 
   // A doubly linked ring: removing a straight-on vertex can make its neighbour
   // straight-on too, so revisit the neighbours of every removal.
@@ -96,13 +126,11 @@ Cleaned_outline clean_outline(const std::vector<Rational_point>& outline) {
     if (turn == Turn::doubles_back) {
       if (std::all_of(points.begin(), points.end(),
                       [&](const exact::Point& p) { return CGAL::collinear(points[prev[i]], points[i], p); }))
-        throw_degenerate(distinct.vertices);
-      throw Invalid_part("the outline doubles back on itself at " + vertex_text(distinct.input_indices[i]) + " " +
-                         point_text(distinct.vertices[i]) + ": edges " +
-                         std::to_string(distinct.input_indices[prev[i]]) + "-" +
-                         std::to_string(distinct.input_indices[i]) + " and " +
-                         std::to_string(distinct.input_indices[i]) + "-" +
-                         std::to_string(distinct.input_indices[next[i]]) + " overlap");
+        throw_degenerate(points);
+      throw Invalid_part("the outline doubles back on itself at " + vertex_text(distinct.kept[i]) + " " +
+                         point_text(distinct.vertex(i)) + ": edges " + std::to_string(distinct.kept[prev[i]]) + "-" +
+                         std::to_string(distinct.kept[i]) + " and " + std::to_string(distinct.kept[i]) + "-" +
+                         std::to_string(distinct.kept[next[i]]) + " overlap");
     }
     if (turn != Turn::straight_on) continue;
     removed[i] = 1;
@@ -112,22 +140,18 @@ Cleaned_outline clean_outline(const std::vector<Rational_point>& outline) {
     pending.push_back(prev[i]);
     pending.push_back(next[i]);
   }
-  if (alive < 3) throw_degenerate(distinct.vertices);
+  if (alive < 3) throw_degenerate(points);
 
-  Cleaned_outline result;
+  outline.kept.clear();
   for (std::size_t i = 0; i < n; ++i)
-    if (!removed[i]) {
-      result.vertices.push_back(distinct.vertices[i]);
-      result.input_indices.push_back(distinct.input_indices[i]);
-    }
-  return result;
+    if (!removed[i]) outline.kept.push_back(distinct.kept[i]);
 }
 
-void check_simple(const Cleaned_outline& outline) {
-  const std::size_t n = outline.vertices.size();
+void check_simple(const Working_outline& outline) {
+  const std::size_t n = outline.size();
   std::vector<exact::Point> points;
   points.reserve(n);
-  for (const auto& v : outline.vertices) points.push_back(exact::to_point(v));
+  for (std::size_t i = 0; i < n; ++i) points.push_back(outline.point(i));
   // CGAL's sweep decides in O(n log n); only a failure pays for the search
   // that names the two edges.
   if (CGAL::is_simple_2(points.begin(), points.end(), exact::Kernel())) return;
@@ -141,8 +165,8 @@ void check_simple(const Cleaned_outline& outline) {
   for (std::size_t k = 1; k < n; ++k) {
     const std::size_t i = by_position[k - 1], j = by_position[k];
     if (points[i] == points[j])
-      throw Invalid_part("the outline touches itself: " + vertex_text(outline.input_indices[j]) + " repeats " +
-                         vertex_text(outline.input_indices[i]) + " " + point_text(outline.vertices[i]));
+      throw Invalid_part("the outline touches itself: " + vertex_text(outline.kept[j]) + " repeats " +
+                         vertex_text(outline.kept[i]) + " " + point_text(outline.vertex(i)));
   }
 
   // Edges sorted by their smallest x; only edges whose x-ranges overlap can meet.
@@ -168,17 +192,72 @@ void check_simple(const Cleaned_outline& outline) {
       if (!CGAL::do_intersect(s, t)) continue;
       for (std::size_t v : {j, (j + 1) % n})
         if (s.has_on(points[v]))
-          throw Invalid_part("the outline touches itself: " + vertex_text(outline.input_indices[v]) + " " +
-                             point_text(outline.vertices[v]) + " lies on " + edge_text(outline, i));
+          throw Invalid_part("the outline touches itself: " + vertex_text(outline.kept[v]) + " " +
+                             point_text(outline.vertex(v)) + " lies on " + edge_text(outline, i));
       for (std::size_t v : {i, (i + 1) % n})
         if (t.has_on(points[v]))
-          throw Invalid_part("the outline touches itself: " + vertex_text(outline.input_indices[v]) + " " +
-                             point_text(outline.vertices[v]) + " lies on " + edge_text(outline, j));
+          throw Invalid_part("the outline touches itself: " + vertex_text(outline.kept[v]) + " " +
+                             point_text(outline.vertex(v)) + " lies on " + edge_text(outline, j));
       throw Invalid_part("the outline crosses itself: " + edge_text(outline, i) + " and " + edge_text(outline, j) +
                          " intersect");
     }
   }
   throw Invalid_part("the outline is not a simple polygon");
+}
+
+std::string hull_edge_text(const Rational_point& a, const Rational_point& b) {
+  return "hull edge from " + point_text(a) + " to " + point_text(b);
+}
+
+}  // namespace
+
+Checked_outline check_outline(const std::vector<Rational_point>& input) {
+  Checked_outline checked;
+  checked.scale = common_scale(input);
+  const std::vector<exact::Point> points = kernel_points(input, checked.scale);
+  Working_outline outline{input, points, {}};
+  clean(outline);
+  check_simple(outline);
+
+  // A simple outline turns left at its lowest point exactly when it runs
+  // counter-clockwise.
+  const std::size_t n = outline.size();
+  std::size_t lowest = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (CGAL::compare_yx(outline.point(i), outline.point(lowest)) == CGAL::SMALLER) lowest = i;
+  checked.input_was_clockwise =
+      CGAL::orientation(outline.point((lowest + n - 1) % n), outline.point(lowest), outline.point((lowest + 1) % n)) ==
+      CGAL::RIGHT_TURN;
+  if (checked.input_was_clockwise) std::reverse(outline.kept.begin(), outline.kept.end());
+  checked.vertices = outline.kept;
+
+  std::vector<exact::Point> kept_points;
+  kept_points.reserve(n);
+  for (std::size_t i : checked.vertices) kept_points.push_back(points[i]);
+  for (std::size_t h : exact::hull_indices(kept_points)) checked.hull.push_back(checked.vertices[h]);
+  return checked;
+}
+
+void check_center_of_mass(const std::vector<Rational_point>& input, const Checked_outline& checked,
+                          const Rational_point& com, bool given) {
+  std::vector<exact::Point> hull;
+  hull.reserve(checked.hull.size());
+  for (std::size_t i : checked.hull) hull.push_back(scaled_point(input[i], checked.scale));
+  const exact::Point c = scaled_point(com, checked.scale);
+  const Hull_location location = exact::locate_in_convex(hull, c);
+  if (location.kind == Hull_location::Kind::inside) return;
+  const std::string what = given ? "the center of mass " : "the area centroid ";
+  for (std::size_t i : checked.vertices)
+    if (input[i] == com)
+      throw Invalid_part(what + point_text(com) + " lies exactly on vertex " + std::to_string(i) +
+                         "; it must lie strictly inside the convex hull");
+  if (location.kind == Hull_location::Kind::on_boundary) {
+    const std::size_t i = location.edge;
+    throw Invalid_part(what + point_text(com) + " lies on the boundary of the convex hull (" +
+                       hull_edge_text(input[checked.hull[i]], input[checked.hull[(i + 1) % hull.size()]]) +
+                       "); it must lie strictly inside");
+  }
+  throw Invalid_part(what + point_text(com) + " lies outside the convex hull of the outline");
 }
 
 }  // namespace partfeed

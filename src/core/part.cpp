@@ -2,73 +2,72 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <sstream>
 
 #include "core/outline_checks.h"
-#include "partfeed/convex_hull.h"
 #include "partfeed/errors.h"
 
 namespace partfeed {
 
 namespace {
 
-std::string point_text(const Rational_point& p) { return "(" + p.x.get_str() + ", " + p.y.get_str() + ")"; }
-
 std::size_t bit_length(const Rational& q) {
   return mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2);
 }
 
-void check_limits(const std::vector<Rational_point>& outline, const Part_limits& limits) {
+void check_limits(const std::vector<Rational_point>& outline, const Part_limits& limits, const char* what) {
   if (outline.size() > limits.max_vertices)
     throw Limit_exceeded("the outline has " + std::to_string(outline.size()) + " vertices; the limit is " +
                          std::to_string(limits.max_vertices));
   for (std::size_t i = 0; i < outline.size(); ++i)
     for (const Rational* c : {&outline[i].x, &outline[i].y})
       if (bit_length(*c) > limits.max_coordinate_bits)
-        throw Limit_exceeded("vertex " + std::to_string(i) + " has a coordinate of " + std::to_string(bit_length(*c)) +
-                             " bits; the limit is " + std::to_string(limits.max_coordinate_bits));
+        throw Limit_exceeded(std::string(what) + (outline.size() > 1 ? " " + std::to_string(i) : std::string()) +
+                             " has a coordinate of " + std::to_string(bit_length(*c)) + " bits; the limit is " +
+                             std::to_string(limits.max_coordinate_bits));
 }
 
-Rational twice_signed_area(const std::vector<Rational_point>& v) {
-  Rational sum = 0;
-  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
-    const auto& a = v[i];
-    const auto& b = v[(i + 1) % n];
-    sum += a.x * b.y - b.x * a.y;
-  }
-  return sum;
-}
+// Twice the signed area and the centroid's moment sums (shoelace formula).
+// With integer coordinates (scaled by the common denominator) the sums run in
+// integers, which is far cheaper than rationals for large outlines.
+template <typename Number>
+struct Moments {
+  Number twice_area = 0, sum_x = 0, sum_y = 0;
 
-Rational_point area_centroid_of(const std::vector<Rational_point>& v, const Rational& twice_area) {
-  Rational sx = 0, sy = 0;
-  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
-    const auto& a = v[i];
-    const auto& b = v[(i + 1) % n];
-    const Rational cross = a.x * b.y - b.x * a.y;
-    sx += (a.x + b.x) * cross;
-    sy += (a.y + b.y) * cross;
+  void add(const Number& ax, const Number& ay, const Number& bx, const Number& by) {
+    const Number cross = ax * by - bx * ay;
+    twice_area += cross;
+    sum_x += (ax + bx) * cross;
+    sum_y += (ay + by) * cross;
   }
-  const Rational denominator = 3 * twice_area;  // 6 * area
-  return {sx / denominator, sy / denominator};
-}
+};
 
-void check_center_of_mass(const std::vector<Rational_point>& hull, const std::vector<Rational_point>& vertices,
-                          const std::vector<std::size_t>& input_indices, const Rational_point& com, bool given) {
-  const Hull_location location = locate_in_convex(hull, com);
-  if (location.kind == Hull_location::Kind::inside) return;
-  const std::string what = given ? "the center of mass " : "the area centroid ";
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-    if (vertices[i] == com)
-      throw Invalid_part(what + point_text(com) + " lies exactly on vertex " + std::to_string(input_indices[i]) +
-                         "; it must lie strictly inside the convex hull");
-  if (location.kind == Hull_location::Kind::on_boundary) {
-    const std::size_t i = location.edge;
-    throw Invalid_part(what + point_text(com) + " lies on the boundary of the convex hull (hull edge from " +
-                       point_text(hull[i]) + " to " + point_text(hull[(i + 1) % hull.size()]) +
-                       "); it must lie strictly inside");
+struct Area_and_centroid {
+  Rational twice_area;
+  Rational_point centroid;
+};
+
+Area_and_centroid area_and_centroid(const std::vector<Rational_point>& v, const Rational& scale) {
+  const std::size_t n = v.size();
+  const bool integral = std::all_of(v.begin(), v.end(), [&](const Rational_point& p) {
+    return Rational(p.x * scale).get_den() == 1 && Rational(p.y * scale).get_den() == 1;
+  });
+  if (integral) {
+    std::vector<mpz_class> x(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = Rational(v[i].x * scale).get_num();
+      y[i] = Rational(v[i].y * scale).get_num();
+    }
+    Moments<mpz_class> m;
+    for (std::size_t i = 0; i < n; ++i) m.add(x[i], y[i], x[(i + 1) % n], y[(i + 1) % n]);
+    // Scaled by s: area by s^2, moments by s^3, centroid by s.
+    const Rational twice_area = Rational(m.twice_area) / (scale * scale);
+    const Rational denominator = 3 * Rational(m.twice_area) * scale;
+    return {twice_area, {Rational(m.sum_x) / denominator, Rational(m.sum_y) / denominator}};
   }
-  throw Invalid_part(what + point_text(com) + " lies outside the convex hull of the outline");
+  Moments<Rational> m;
+  for (std::size_t i = 0; i < n; ++i) m.add(v[i].x, v[i].y, v[(i + 1) % n].x, v[(i + 1) % n].y);
+  const Rational denominator = 3 * m.twice_area;
+  return {m.twice_area, {m.sum_x / denominator, m.sum_y / denominator}};
 }
 
 }  // namespace
@@ -76,30 +75,34 @@ void check_center_of_mass(const std::vector<Rational_point>& hull, const std::ve
 Part::Part(std::vector<Rational_point> outline, std::optional<Rational_point> center_of_mass, std::string name,
            const Part_limits& limits)
     : name_(std::move(name)) {
-  check_limits(outline, limits);
-  if (center_of_mass) check_limits({*center_of_mass}, limits);
-
-  Cleaned_outline cleaned = clean_outline(outline);
-  removed_vertex_count_ = outline.size() - cleaned.vertices.size();
-  check_simple(cleaned);
-
-  Rational twice_area = twice_signed_area(cleaned.vertices);
-  if (sgn(twice_area) == 0) throw Invalid_part("the outline has zero area");
-  if (sgn(twice_area) < 0) {
-    input_was_clockwise_ = true;
-    std::reverse(cleaned.vertices.begin(), cleaned.vertices.end());
-    std::reverse(cleaned.input_indices.begin(), cleaned.input_indices.end());
-    twice_area = -twice_area;
+  check_limits(outline, limits, "vertex");
+  if (center_of_mass) check_limits({*center_of_mass}, limits, "the center of mass");
+  for (auto& p : outline) {
+    p.x.canonicalize();
+    p.y.canonicalize();
   }
-  vertices_ = std::move(cleaned.vertices);
-  input_indices_ = std::move(cleaned.input_indices);
-  area_ = twice_area / 2;
-  area_centroid_ = area_centroid_of(vertices_, twice_area);
-  hull_ = convex_hull(vertices_);
+
+  const Checked_outline checked = check_outline(outline);
+  input_was_clockwise_ = checked.input_was_clockwise;
+  removed_vertex_count_ = outline.size() - checked.vertices.size();
+  vertices_.reserve(checked.vertices.size());
+  for (std::size_t i : checked.vertices) vertices_.push_back(outline[i]);
+  input_indices_ = checked.vertices;
+  hull_.reserve(checked.hull.size());
+  for (std::size_t i : checked.hull) hull_.push_back(outline[i]);
+
+  const Area_and_centroid moments = area_and_centroid(vertices_, checked.scale);
+  // A simple outline without straight-on vertices or spikes always encloses
+  // area; this guards the division below all the same.
+  if (sgn(moments.twice_area) <= 0) throw Invalid_part("the outline has zero area");
+  area_ = moments.twice_area / 2;
+  area_centroid_ = moments.centroid;
 
   center_of_mass_given_ = center_of_mass.has_value();
   center_of_mass_ = center_of_mass_given_ ? *center_of_mass : area_centroid_;
-  check_center_of_mass(hull_, vertices_, input_indices_, center_of_mass_, center_of_mass_given_);
+  center_of_mass_.x.canonicalize();
+  center_of_mass_.y.canonicalize();
+  check_center_of_mass(outline, checked, center_of_mass_, center_of_mass_given_);
 }
 
 double Part::diameter() const {

@@ -69,7 +69,9 @@ std::vector<Fence> fences_from_path(const Design_context& context, const std::ve
   std::vector<Fence> fences;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto& wall = context.belt.walls[path[i].wall_slot];
-    Open_arc window = context.belt.push_plan ? Open_arc::full_circle(Direction()) : Open_arc{wall.psi_low, wall.psi_high};
+    // A push plan's first push is free: the circle minus the opposite
+    // direction, so that psi = 0 lies strictly inside it.
+    Open_arc window = context.belt.push_plan ? Open_arc::full_circle(Direction(-1, 0)) : Open_arc{wall.psi_low, wall.psi_high};
     if (i > 0 && path[i].length < n) {
       const Arc_state& previous = path[i - 1];
       const Arc_state& current = path[i];
@@ -85,7 +87,7 @@ std::vector<Fence> fences_from_path(const Design_context& context, const std::ve
     Fence fence;
     fence.index = static_cast<int>(i + 1);
     fence.wall = wall.wall;
-    fence.push_direction = (context.belt.push_plan && i == 0) ? Direction() : fence_detail::middle_of(window);
+    fence.push_direction = fence_detail::middle_of(window);
     fence.push_direction_degrees = fence.push_direction.degrees();
     fence.fence_angle_degrees = context.belt.push_plan ? fence.push_direction_degrees : fence.push_direction_degrees - 270.0;
     fence.admissible_low = window.low;
@@ -129,6 +131,7 @@ fence_detail::Search_outcome checked_search(const fence_detail::Search_problem& 
   ++statistics.searches;
   statistics.states_expanded += outcome.states_expanded;
   statistics.layers = std::max(statistics.layers, outcome.layers);
+  statistics.exact_decisions += outcome.exact_decisions;
   if (outcome.limit_reached) throw Limit_exceeded(outcome.limit_message);
   return outcome;
 }
@@ -147,6 +150,40 @@ std::string no_design_reason(const Design_context& context, double base_threshol
   return reason;
 }
 
+// The smallest tolerance or tail margin along a path of states, with the
+// margins of every edge its state arcs hold (the search's own bound).
+double path_quality(const Design_context& context, const std::vector<Arc_state>& path) {
+  const std::vector<Fence> fences = fences_from_path(context, path);
+  const auto& stable = context.push.stable_orientations();
+  const std::size_t n = stable.size();
+  double quality = 360.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    quality = std::min(quality, fences[i].tolerance_degrees);
+    if (context.belt.push_plan || n == 1) continue;
+    const std::size_t count = i == 0 ? n : path[i].length;
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto& s = stable[(path[i].start + k) % n];
+      quality = std::min(quality, fences[i].wall == Wall::left ? s.margin_ccw_degrees : s.margin_cw_degrees);
+    }
+  }
+  return quality;
+}
+
+// No design can beat this: the first fence sees every edge, and every
+// fence's tolerance is at most half its wall's range.
+double quality_upper_bound(const Design_context& context) {
+  if (context.belt.push_plan) return 180.0;
+  double best_wall = 0;
+  for (const auto& wall : context.belt.walls) {
+    double worst_edge = 360.0;
+    if (context.push.size() > 1)
+      for (const auto& s : context.push.stable_orientations())
+        worst_edge = std::min(worst_edge, wall.tail_turns_ccw ? s.margin_ccw_degrees : s.margin_cw_degrees);
+    best_wall = std::max(best_wall, std::min(worst_edge, 0.5 * (wall.psi_high - wall.psi_low).degrees()));
+  }
+  return best_wall;
+}
+
 Fence_design design_with_symmetry(const Design_context& context, int symmetry_order) {
   Fence_design design;
   design.symmetry_order = symmetry_order;
@@ -162,13 +199,15 @@ Fence_design design_with_symmetry(const Design_context& context, int symmetry_or
   }
   // Bottleneck among shortest designs: the largest threshold at which the
   // shortest length is still reached (the length never drops as q grows).
+  // Each design found lifts the lower bound to its own bottleneck.
   const std::size_t shortest = best.fences.size();
-  double feasible = base_threshold, infeasible = 180.0;
+  double feasible = std::max(base_threshold, path_quality(context, best.fences));
+  double infeasible = quality_upper_bound(context) + options.optimisation_precision_degrees;
   while (infeasible - feasible > options.optimisation_precision_degrees) {
     const double middle = 0.5 * (feasible + infeasible);
     auto outcome = checked_search(problem, middle, design.statistics);
     if (outcome.found && outcome.fences.size() == shortest) {
-      feasible = middle;
+      feasible = std::max(middle, path_quality(context, outcome.fences));
       best = std::move(outcome);
     } else {
       infeasible = middle;
@@ -211,6 +250,7 @@ Fence_design design_fences(const Push_function& push, const Fence_options& optio
     design = design_with_symmetry(context, 1);
     design.statistics.searches += earlier.searches;
     design.statistics.states_expanded += earlier.states_expanded;
+    design.statistics.exact_decisions += earlier.exact_decisions;
   }
   if (design.status == Fence_design::Status::designed && !design.verification.passed)
     throw std::logic_error("fence design failed its verification: " + design.verification.message);

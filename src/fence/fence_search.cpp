@@ -54,18 +54,21 @@ class Angle_sum {
 
 bool near_wrap(double r) { return r < numeric_doubt || r > two_pi - numeric_doubt; }
 
+
 // Angle values in [0, 360): x < y.
-bool angle_less(const Angle_sum& x, const Angle_sum& y) {
+bool angle_less(const Angle_sum& x, const Angle_sum& y, std::size_t& exact_decisions) {
   const double a = x.radians(), b = y.radians();
   if (!near_wrap(a) && !near_wrap(b) && std::abs(a - b) > numeric_doubt) return a < b;
+  ++exact_decisions;
   return x.exact() < y.exact();
 }
 
 // x in the half-open arc [low, high), counter-clockwise.
-bool in_half_open(const Angle_sum& low, const Angle_sum& x, const Angle_sum& high) {
+bool in_half_open(const Angle_sum& low, const Angle_sum& x, const Angle_sum& high, std::size_t& exact_decisions) {
   const double to_x = normalized(x.radians() - low.radians());
   const double to_high = normalized(high.radians() - low.radians());
   if (!near_wrap(to_x) && !near_wrap(to_high) && std::abs(to_x - to_high) > numeric_doubt) return to_x < to_high;
+  ++exact_decisions;
   const Direction l = low.exact(), v = x.exact(), h = high.exact();
   return v == l || (l != h && Direction::is_strictly_between(l, v, h));
 }
@@ -78,7 +81,7 @@ struct Node {
 class Backward_search {
  public:
   Backward_search(const Search_problem& problem, double threshold_degrees)
-      : problem_(problem), push_(*problem.push), belt_(*problem.belt), n_(push_.size()) {
+      : problem_(problem), push_(*problem.push), belt_(*problem.belt), n_(push_.size()), threshold_degrees_(threshold_degrees) {
     threshold_.exact = Direction::from_degrees(Rational(threshold_degrees));
     threshold_.radians = threshold_degrees * M_PI / 180.0;
     for (const auto& s : push_.stable_orientations()) {
@@ -150,6 +153,7 @@ class Backward_search {
       }
       layer = std::move(next_layer);
     }
+    outcome.exact_decisions = exact_decisions_;
     return outcome;  // every state explored: no design at this threshold
   }
 
@@ -158,11 +162,17 @@ class Backward_search {
     Base_angle psi_low, psi_high, exit;
   };
 
-  bool wider_than_twice_threshold(const Base_angle& low, const Base_angle& high) const {
+  bool less(const Angle_sum& x, const Angle_sum& y) { return angle_less(x, y, exact_decisions_); }
+  bool within(const Angle_sum& low, const Angle_sum& x, const Angle_sum& high) {
+    return in_half_open(low, x, high, exact_decisions_);
+  }
+
+  bool wider_than_twice_threshold(const Base_angle& low, const Base_angle& high) {
+    if (threshold_degrees_ <= 0) return true;  // walls are open arcs of positive width
     Angle_sum twice, width;
     twice.plus(threshold_).plus(threshold_);
     width.plus(high).minus(low);
-    return angle_less(twice, width);
+    return less(twice, width);
   }
 
   // run_[w][a]: how many consecutive stable edges from a have a margin above
@@ -186,7 +196,7 @@ class Backward_search {
     }
   }
 
-  bool margin_above(std::size_t j, bool ccw_side, double threshold_degrees) const {
+  bool margin_above(std::size_t j, bool ccw_side, double threshold_degrees) {
     if (threshold_degrees <= 0) return true;
     if (n_ == 1) return true;  // one basin: the part cannot change edge
     Angle_sum margin, threshold;
@@ -195,7 +205,7 @@ class Backward_search {
       margin.plus(maximum_[(j + 1) % n_]).minus(stable_[j]);
     else
       margin.plus(stable_[j]).minus(maximum_[j]);
-    return angle_less(threshold, margin);
+    return less(threshold, margin);
   }
 
   bool is_goal(const Arc_state& s) const {
@@ -208,6 +218,7 @@ class Backward_search {
   }
 
   Search_outcome& finish(Search_outcome& outcome, std::size_t goal, std::size_t depth) {
+    outcome.exact_decisions = exact_decisions_;
     outcome.found = true;
     outcome.layers = depth;
     for (long i = static_cast<long>(goal); i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent)
@@ -238,11 +249,11 @@ class Backward_search {
     alpha.plus(arc_begin).plus(threshold_);
     beta.plus(arc_end).minus(threshold_);
     width.plus(arc_end).minus(arc_begin).minus(threshold_).minus(threshold_);
-    {
+    if (threshold_degrees_ > 0 && target.length < n_) {
       Angle_sum twice, full;
       twice.plus(threshold_).plus(threshold_);
       full.plus(arc_end).minus(arc_begin);
-      if (target.length < n_ && !angle_less(twice, full)) return;  // narrower than 2q
+      if (!less(twice, full)) return;  // narrower than 2q
     }
     const Wall_angles& next_wall = walls_[target.wall_slot];
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -257,9 +268,12 @@ class Backward_search {
           }
         continue;
       }
+      // If the image s_a..s_b fits, so does s_(a+1)..s_b: the last image
+      // point that fits never moves back as the start advances, so one sweep
+      // of two pointers finds every start's longest image.
+      std::size_t end = 0;  // one past the longest fitting image's last index, unwrapped
       for (std::size_t a = 0; a < n_; ++a) {
-        const std::size_t longest = std::min(n_, run_[w][a]);
-        if (longest == 0) continue;
+        end = std::max(end, a);
         // Turns t admissible for the next wall, as positions u = s_a + t of
         // the image's first point: (v_low, v_high).
         Angle_sum v_low, v_high;
@@ -269,21 +283,20 @@ class Backward_search {
         }
         auto fits = [&](std::size_t length) {
           const Base_angle& last = stable_[(a + length - 1) % n_];
-          Angle_sum image_width;
-          image_width.plus(last).minus(stable_[a]);
-          if (!angle_less(image_width, width)) return false;
+          if (length > 1) {  // a single point's image has width 0, below any target's
+            Angle_sum image_width;
+            image_width.plus(last).minus(stable_[a]);
+            if (!less(image_width, width)) return false;
+          }
           if (belt_.push_plan) return true;
           // u ranges over (alpha, gamma): the image fits inside the shrunk arc.
           Angle_sum gamma;
           gamma.plus(arc_end).minus(threshold_).minus(last).plus(stable_[a]);
-          return in_half_open(v_low, alpha, v_high) || in_half_open(alpha, v_low, gamma);
+          return within(v_low, alpha, v_high) || within(alpha, v_low, gamma);
         };
-        if (!fits(1)) continue;
-        std::size_t good = 1, bad = longest + 1;
-        while (bad - good > 1) {
-          const std::size_t mid = (good + bad) / 2;
-          (fits(mid) ? good : bad) = mid;
-        }
+        while (end < a + n_ && fits(end - a + 1)) ++end;
+        const std::size_t good = std::min(end - a, run_[w][a]);
+        if (good == 0) continue;
         if (good > best_length[w][a]) {
           best_length[w][a] = good;
           best_parent[w][a] = static_cast<long>(target_index);
@@ -296,6 +309,7 @@ class Backward_search {
   const Push_function& push_;
   const Belt_model& belt_;
   const std::size_t n_;
+  const double threshold_degrees_;
   Base_angle threshold_;
   std::vector<Base_angle> stable_;
   std::vector<Base_angle> maximum_;
@@ -305,6 +319,7 @@ class Backward_search {
   std::vector<bool> all_edges_allowed_;
   std::vector<std::vector<std::size_t>> cover_;
   std::vector<Node> nodes_;
+  std::size_t exact_decisions_ = 0;
 };
 
 }  // namespace

@@ -38,6 +38,7 @@ struct Search_outcome {
   std::vector<Arc_state> fences;  // from the first fence the part meets to the last
   std::size_t states_expanded = 0;
   std::size_t layers = 0;
+  std::size_t exact_decisions = 0;  // close calls the doubles could not settle
 };
 
 Search_outcome search_fences(const Search_problem& problem, double threshold_degrees);

@@ -96,9 +96,10 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
   // Walls and ranges.
   for (const Fence& fence : fences) {
     const std::string name = "fence " + std::to_string(fence.index);
-    const bool exact_setting = fence.admissible_low == fence.admissible_high;
-    if (exact_setting ? fence.push_direction != fence.admissible_low && !options.unconstrained
-                      : !Direction::is_strictly_between(fence.admissible_low, fence.push_direction, fence.admissible_high))
+    // An interval whose ends coincide at psi is a fence set exactly; one whose
+    // ends coincide elsewhere is the circle minus that point.
+    const bool exact_setting = fence.admissible_low == fence.admissible_high && fence.push_direction == fence.admissible_low;
+    if (!exact_setting && !Direction::is_strictly_between(fence.admissible_low, fence.push_direction, fence.admissible_high))
       return fail(name + ": its push direction lies outside its own admissible interval");
     if (options.unconstrained) continue;
     const Direction down(0, -1);
@@ -135,7 +136,7 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
     std::set<std::size_t> next;
     for (std::size_t j : resting) {
       const Direction& s = push.stable_orientations()[j].contact_normal;
-      if (fence.admissible_low == fence.admissible_high) {
+      if (fence.admissible_low == fence.admissible_high && fence.push_direction == fence.admissible_low) {
         // A fence set exactly: the part arrives at one direction, which must
         // not be an unstable equilibrium.
         const Direction arrival = s + fence.push_direction - exit;

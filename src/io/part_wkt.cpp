@@ -3,8 +3,10 @@
 // free of CGAL and every coordinate goes through parse_rational exactly.
 
 #include <cstddef>
+#include <deque>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "io/byte_order_mark.h"
 #include "io/file_stem.h"
@@ -36,11 +38,12 @@ class Wkt_reader {
     const std::string modifier = word();
     if (modifier == "EMPTY") fail(modifier_at, "POLYGON EMPTY has no outline");
     if (!modifier.empty())
-      fail(modifier_at, "only two-dimensional polygons (x y) are supported, found " + io::quoted(modifier));
+      fail(modifier_at, "only two-dimensional polygons (x y) are supported, found " +
+                            io::quoted(text_.substr(modifier_at, modifier.size())));
 
     expect('(', "'(' after POLYGON");
     Part_description result;
-    read_ring(result);
+    result.vertices = read_ring();
     skip_space();
     if (peek() == ',')
       fail(at_, "the polygon has inner rings (holes), which are not supported; give the outer ring only");
@@ -54,11 +57,14 @@ class Wkt_reader {
   }
 
  private:
-  void read_ring(Part_description& result) {
+  std::vector<Rational_point> read_ring() {
     expect('(', "'(' to open the outer ring");
+    // A deque: Rational's move constructor is not noexcept, so a growing
+    // vector would copy every coordinate on each reallocation.
+    std::deque<Rational_point> ring;
     for (;;) {
       // One point beyond the limit may still be the closing repeat.
-      if (result.vertices.size() > limits_.max_vertices) too_many_vertices();
+      if (ring.size() > limits_.max_vertices) too_many_vertices();
       Rational_point point;
       skip_space();
       point.x = number("the x coordinate of a point");
@@ -67,7 +73,7 @@ class Wkt_reader {
       if (at_ == after_x || peek() == ',' || peek() == ')')
         fail(at_, "expected white space and the y coordinate, found " + found());
       point.y = number("the y coordinate of a point");
-      result.vertices.push_back(std::move(point));
+      ring.push_back(std::move(point));
       skip_space();
       if (peek() == ',') {
         ++at_;
@@ -80,8 +86,15 @@ class Wkt_reader {
       fail(at_, "expected ',' or ')' after a point (points are x y, without z or m), found " + found());
     }
     // WKT repeats the first vertex to close the ring; Part wants each once.
-    if (result.vertices.size() >= 2 && result.vertices.back() == result.vertices.front()) result.vertices.pop_back();
-    if (result.vertices.size() > limits_.max_vertices) too_many_vertices();
+    if (ring.size() >= 2 && ring.back() == ring.front()) ring.pop_back();
+    if (ring.size() > limits_.max_vertices) too_many_vertices();
+    std::vector<Rational_point> vertices;
+    vertices.reserve(ring.size());
+    while (!ring.empty()) {
+      vertices.push_back(std::move(ring.front()));
+      ring.pop_front();
+    }
+    return vertices;
   }
 
   [[noreturn]] void too_many_vertices() const {

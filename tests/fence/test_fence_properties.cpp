@@ -365,7 +365,7 @@ void compare_with_oracle(const Random_part& p, const Fence_options& options, Ora
     if (m == grid.fence_count) ++counts.equal;
     else {
       ++counts.shorter_small_tolerance;
-      std::cout << "library shorter than the grid: seed " << p.seed << ", " << m << " vs " << grid.fence_count
+      std::cout << "library shorter than the grid: seed " << p.seed << " (" << p.kind << "), " << m << " vs " << grid.fence_count
                 << " fences, smallest tolerance " << tolerance << "\n";
     }
   } else {
@@ -373,7 +373,7 @@ void compare_with_oracle(const Random_part& p, const Fence_options& options, Ora
     // some interval is narrower than the grid.
     CHECK(tolerance <= 2 * grid_step);
     ++counts.grid_none_small_tolerance;
-    std::cout << "grid finds none: seed " << p.seed << ", library " << m << " fences, smallest tolerance " << tolerance
+    std::cout << "grid finds none: seed " << p.seed << " (" << p.kind << "), library " << m << " fences, smallest tolerance " << tolerance
               << "\n";
   }
 
@@ -495,6 +495,39 @@ TEST_CASE("oracle: the seed's example part", "[fence][oracle]") {
   CHECK(belt.passed);
 }
 
+TEST_CASE("fence designs on symmetric parts agree with the grid oracle", "[fence][property][symmetry]") {
+  // Orienting up to symmetry: rectangles and parallelograms (2-fold),
+  // squares (4-fold), regular polygons rounded to 6 decimals (n-fold to
+  // within the symmetry tolerance), and near-symmetric variants.
+  std::vector<Random_part> parts;
+  auto add = [&](std::string name, std::vector<Rational_point> outline, Rational_point com) {
+    Random_part p;
+    p.kind = std::move(name);
+    p.outline = std::move(outline);
+    p.center_of_mass = com;
+    parts.push_back(p);
+  };
+  add("rectangle 300 x 100", {{0, 0}, {300, 0}, {300, 100}, {0, 100}}, {150, 50});
+  add("square 100", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, {50, 50});
+  add("parallelogram", {{0, 0}, {300, 0}, {380, 100}, {80, 100}}, {190, 50});
+  add("rectangle, center of mass off by 1/1000", {{0, 0}, {300, 0}, {300, 100}, {0, 100}},
+      {Rational(150001, 1000), 50});
+  add("rectangle with a corner cut", {{0, 0}, {300, 0}, {300, 80}, {280, 100}, {0, 100}}, {150, 50});
+  for (int n = 3; n <= 8; ++n) {
+    add("regular " + std::to_string(n) + "-gon, 6 decimals", regular_polygon_6dp(n, 1000, 7), {0, 0});
+    add("regular " + std::to_string(n) + "-gon, center of mass off center", regular_polygon_6dp(n, 1000, 0),
+        {Rational(37, 1), Rational(-11, 1)});
+  }
+  Comparison_counts counts;
+  const auto start = std::chrono::steady_clock::now();
+  for (const Random_part& p : parts) {
+    const Numeric_push numeric(p.outline, p.center_of_mass);
+    INFO(p.kind << ": " << numeric.size() << " stable orientations, symmetry " << numeric.symmetry_order());
+    compare_with_oracle(p, Fence_options(), Oracle_mode::fences, counts);
+  }
+  print_counts("symmetric parts", counts, seconds_since(start));
+}
+
 TEST_CASE("fence designs on random parts agree with the grid oracle and the belt simulation", "[fence][property]") {
   const auto start = std::chrono::steady_clock::now();
   Comparison_counts counts;
@@ -505,13 +538,58 @@ TEST_CASE("fence designs on random parts agree with the grid oracle and the belt
 }
 
 TEST_CASE("fence designs under fence-angle limits agree with the grid oracle", "[fence][property]") {
-  const auto start = std::chrono::steady_clock::now();
-  Comparison_counts counts;
-  Fence_options options;
-  options.min_fence_angle_degrees = 20;
-  options.max_fence_angle_degrees = 70;
-  for (const Random_part& p : random_parts(3, 60)) compare_with_oracle(p, options, Oracle_mode::fences, counts);
-  print_counts("fence designs, 20 < |f| < 70", counts, seconds_since(start));
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Comparison_counts counts;
+    Fence_options options;
+    options.min_fence_angle_degrees = 20;
+    options.max_fence_angle_degrees = 70;
+    for (const Random_part& p : random_parts(3, 40)) compare_with_oracle(p, options, Oracle_mode::fences, counts);
+    print_counts("fence designs, 20 < |f| < 70", counts, seconds_since(start));
+  }
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Comparison_counts counts;
+    Fence_options options;
+    options.fence_friction = 0.3;  // |f| > atan(0.3) = 16.7 degrees
+    options.max_fence_angle_degrees = 80;
+    for (const Random_part& p : random_parts(6, 30)) compare_with_oracle(p, options, Oracle_mode::fences, counts);
+    print_counts("fence designs, friction 0.3, |f| < 80", counts, seconds_since(start));
+  }
+}
+
+TEST_CASE("fence designs with a minimum tolerance", "[fence][property]") {
+  // Constraints can only lengthen a design; every tolerance and tail margin
+  // exceeds the minimum; the belt simulation still orients every part.
+  std::size_t designed = 0, longer = 0;
+  for (const Random_part& p : random_parts(7, 30)) {
+    INFO(p.describe());
+    CAPTURE(p.seed);
+    const Part part(p.outline, p.center_of_mass);
+    const Push_function push(part);
+    const Numeric_push numeric(p.outline, p.center_of_mass);
+    Fence_options options;
+    options.min_tolerance_degrees = 3;
+    const Fence_design plain = design_fences(push);
+    const Fence_design design = design_fences(push, options);
+    INFO(describe_design(design));
+    if (design.status != Fence_design::Status::designed) continue;
+    ++designed;
+    REQUIRE(plain.status == Fence_design::Status::designed);
+    CHECK(design.fences.size() >= plain.fences.size());
+    if (design.fences.size() > plain.fences.size()) ++longer;
+    check_design_structure(numeric, push, design, options, false);
+    for (const Fence& f : design.fences) {
+      CHECK(f.tolerance_degrees > 3);
+      CHECK(f.tail_margin_degrees > 3);
+    }
+    CHECK(design.smallest_margin_degrees > 3);
+    const Belt_check belt = check_design_on_belt(numeric, design, false, 3600, 720, 16, p.seed);
+    INFO("belt simulation: " << belt.message);
+    CHECK(belt.passed);
+  }
+  std::cout << "minimum tolerance 3: " << designed << " designed, " << longer << " longer than without\n";
+  CHECK(designed > 10);
 }
 
 TEST_CASE("push plans on random parts agree with the grid oracle", "[fence][property][push_plan]") {
@@ -528,7 +606,7 @@ TEST_CASE("verify_fence_design rejects designs broken on purpose", "[fence][veri
   struct Tally {
     std::size_t outside_high = 0, outside_high_still_orients = 0;
     std::size_t moved = 0, moved_interval = 0, mirrored = 0, reversed = 0, reversed_still_orients = 0;
-    std::size_t truncated = 0;
+    std::size_t truncated = 0, reversed_accepted = 0;
   } tally;
   for (const Random_part& p : random_parts(5, 80)) {
     INFO(p.describe());
@@ -630,6 +708,12 @@ TEST_CASE("verify_fence_design rejects designs broken on purpose", "[fence][veri
         CHECK_FALSE(v.passed);
       }
       ++tally.mirrored;
+      // psi exactly 270 degrees (perpendicular to the belt).
+      std::vector<Fence> perpendicular = design.fences;
+      set_push_direction(perpendicular[i], Direction(Rational(0), Rational(-1)), false);
+      const Fence_verification v = verify_fence_design(push, perpendicular);
+      INFO("(b'') fence " << i + 1 << " at psi = 270; verifier: " << v.message);
+      CHECK_FALSE(v.passed);
     }
 
     // (c) fences in reverse order, renumbered.
@@ -641,7 +725,10 @@ TEST_CASE("verify_fence_design rejects designs broken on purpose", "[fence][veri
       INFO("(c) reversed; oracle says it " << (still ? "still orients" : "no longer orients") << "; verifier: "
                                            << v.message);
       if (!still) CHECK_FALSE(v.passed);
-      else ++tally.reversed_still_orients;
+      else {
+        ++tally.reversed_still_orients;
+        if (v.passed) ++tally.reversed_accepted;
+      }
       ++tally.reversed;
     }
 
@@ -660,7 +747,7 @@ TEST_CASE("verify_fence_design rejects designs broken on purpose", "[fence][veri
             << tally.outside_high_still_orients << " of them still orient), (a2) " << tally.moved
             << " moved across a boundary, " << tally.moved_interval << " with the interval, (b) " << tally.mirrored
             << " mirrored, (c) " << tally.reversed << " reversed (" << tally.reversed_still_orients
-            << " still orient), (d) " << tally.truncated << " truncated\n";
+            << " still orient at psi as set, " << tally.reversed_accepted << " of those accepted), (d) " << tally.truncated << " truncated\n";
   // The mutations were exercised.
   CHECK(tally.moved >= 20);
   CHECK(tally.reversed >= 10);

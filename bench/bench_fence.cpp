@@ -20,11 +20,13 @@
 // partfeed::Limit_exceeded; it is reported as "depth limit". The growth table
 // has a second column with max_fences = 1000 for the sizes that hit the limit.
 //
-// Usage: bench_fence [--quick] [--stable N] [--max-fences M] [--repetitions R]
-//                    [--timeout S] [--jitter J] [--no-guard] [--part FILE]
+// Usage: bench_fence [--quick] [--example] [--stable N] [--max-fences M]
+//                    [--repetitions R] [--timeout S] [--jitter J] [--no-guard]
+//                    [--part FILE]
 //   --quick        a smoke run for ctest: few parts, small N, one repetition.
-//   --stable N     one near-regular polygon only (for a profiler; with
-//                  --no-guard the design runs in this process).
+//   --example, --stable N   the example part, or one near-regular polygon,
+//                  only (for a profiler; with --no-guard the design runs in
+//                  this process).
 
 #include <Eigen/Dense>
 
@@ -167,7 +169,8 @@ Rational_point inside_triangle(Rng& rng, const Rational_point& a, const Rational
 }
 
 // A random polygon star-shaped about the origin: 3..10 vertices, one jittered
-// angle per sector, radii in [R/3, R] with R = 10^4, integer coordinates; or
+// angle per sector (consecutive angles less than 180 degrees apart, so the
+// origin is strictly inside), radii in [R/3, R] with R = 10^4, integer coordinates; or
 // (every other candidate) the convex hull of such a polygon. The center of
 // mass is random, strictly inside a random triangle of the fan from the origin,
 // so strictly inside the polygon.
@@ -176,10 +179,11 @@ Bench_part random_candidate(Rng& rng, std::size_t serial) {
   const bool convex = serial % 2 == 1;
   const std::size_t k = 3 + below(rng, 8);
   const double sector = 2 * pi / static_cast<double>(k);
+  const double spread = k == 3 ? 0.4 : 0.8;  // the widest gap is (1 + spread) sectors
   Bench_part part;
   part.name = (convex ? "convex_" : "star_") + std::to_string(serial);
   for (std::size_t i = 0; i < k; ++i) {
-    const double angle = sector * (static_cast<double>(i) + 0.8 * unit(rng));
+    const double angle = sector * (static_cast<double>(i) + spread * unit(rng));
     const double r = radius * (1.0 / 3.0 + 2.0 / 3.0 * unit(rng));
     part.outline.push_back(integer_point(r * std::cos(angle), r * std::sin(angle)));
   }
@@ -601,8 +605,8 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
   out << "- Date: " << utc_date() << "\n";
   out << "- Command: `" << command << "`\n";
   out << "- `design_fences(push)` with default options, the `Push_function` built beforehand. Median of "
-      << example_repetitions << " runs for the example part and " << repetitions
-      << " for every other part (fewer when they would take more than 10 s; one when a design takes more than 10 s); "
+      << example_repetitions << (example_repetitions == 1 ? " run" : " runs") << " for the example part and "
+      << repetitions << " for every other part (fewer when they would take more than 10 s; one when a design takes more than 10 s); "
          "wall-clock times in milliseconds. Each design first runs once more, untimed for the median, in a child "
          "process that is stopped after "
       << fixed(guard_seconds, 0) << " s" << (use_guard ? "" : " (guard off in this run)") << ".\n";
@@ -676,44 +680,40 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
       << ". *Analysis* is the `Part` and `Push_function` constructors.\n\n";
 
   // 3 and 4.
-  const bool deep_column = std::any_of(growth.begin(), growth.end(), [](const Growth_row& r) { return r.deep.has_value(); });
   out << "Near-regular polygons (vertex k at angle (k + j_k) · 360°/N, j_k uniform in ±" << fixed(growth_jitter, 2)
-      << ", on a circle of radius 10^9, integer coordinates, center of mass at the center): every edge is stable.\n\n";
-  out << "| N requested | stable edges | analysis | design (max_fences 64) | fences | searches | states expanded | "
-         "deepest layer | exact decisions |";
-  if (deep_column) out << " design (max_fences 1000) | fences | searches | states expanded |";
-  out << "\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
-  if (deep_column) out << "---:|---:|---:|---:|";
-  out << "\n";
+      << ", on a circle of radius 10^9, integer coordinates, center of mass at the center): every edge is stable. "
+         "A row with max_fences 1000 follows each size whose default design stopped at the depth limit; the "
+         "statistics are `design.statistics` (a `Limit_exceeded` carries none).\n\n";
+  out << "| N requested | stable edges | analysis | max_fences | design | fences | searches | states expanded | "
+         "deepest layer | exact decisions | µs / state |\n";
+  out << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::vector<double> x_standard, y_standard, x_all, y_all, x_fences, y_fences;
-  for (const auto& row : growth) {
-    const Design_run& s = row.standard;
-    const bool ss = has_statistics(s);
+  auto print_run = [&](const Growth_row& row, const Design_run& run, std::size_t limit) {
+    const bool stats = has_statistics(run);
     out << "| " << row.requested << " | " << row.stable;
     if (row.symmetry_order > 1) out << " (" << row.symmetry_order << "-fold)";
-    out << " | " << milliseconds(row.analysis_seconds) << " | " << time_cell(s) << " | "
-        << (ss ? std::to_string(s.fences) : "–") << " | " << (ss ? std::to_string(s.statistics.searches) : "–") << " | "
-        << (ss ? std::to_string(s.statistics.states_expanded) : "–") << " | "
-        << (ss ? std::to_string(s.statistics.layers) : "–") << " | "
-        << (ss ? std::to_string(s.statistics.exact_decisions) : "–") << " |";
-    if (deep_column) {
-      if (!row.deep) {
-        out << (s.outcome == Outcome::designed ? " = max_fences 64 | | | |" : " | | | |");
-      } else {
-        const Design_run& d = *row.deep;
-        const bool ds = has_statistics(d);
-        out << " " << time_cell(d) << " | " << (ds ? std::to_string(d.fences) : "–") << " | "
-            << (ds ? std::to_string(d.statistics.searches) : "–") << " | "
-            << (ds ? std::to_string(d.statistics.states_expanded) : "–") << " |";
-      }
-    }
-    out << "\n";
+    out << " | " << milliseconds(row.analysis_seconds) << " | " << limit << " | " << time_cell(run) << " | "
+        << (stats ? std::to_string(run.fences) : "–") << " | " << (stats ? std::to_string(run.statistics.searches) : "–")
+        << " | " << (stats ? std::to_string(run.statistics.states_expanded) : "–") << " | "
+        << (stats ? std::to_string(run.statistics.layers) : "–") << " | "
+        << (stats ? std::to_string(run.statistics.exact_decisions) : "–") << " | "
+        << (stats && run.statistics.states_expanded > 0
+                ? fixed(1e6 * run.seconds / static_cast<double>(run.statistics.states_expanded), 1)
+                : "–")
+        << " |\n";
+  };
+  for (const auto& row : growth) {
+    const Design_run& s = row.standard;
+    print_run(row, s, partfeed::Fence_options().max_fences);
+    if (row.deep) print_run(row, *row.deep, 1000);
     const double n = static_cast<double>(row.stable);
     if (s.outcome == Outcome::designed) {
       x_standard.push_back(n);
       y_standard.push_back(s.seconds);
     }
-    const Design_run* best = s.outcome == Outcome::designed ? &s : row.deep && row.deep->outcome == Outcome::designed ? &*row.deep : nullptr;
+    const Design_run* best = s.outcome == Outcome::designed                    ? &s
+                             : row.deep && row.deep->outcome == Outcome::designed ? &*row.deep
+                                                                                  : nullptr;
     if (best) {
       x_all.push_back(n);
       y_all.push_back(best->seconds);
@@ -721,17 +721,19 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
       y_fences.push_back(static_cast<double>(best->fences));
     }
   }
+  const bool deep_column = std::any_of(growth.begin(), growth.end(), [](const Growth_row& r) { return r.deep.has_value(); });
   out << "\nGrowth exponent (least-squares slope of log design time against log N, designed rows only): *"
       << fixed(growth_exponent(x_standard, y_standard), 2) << "* with max_fences 64 (" << x_standard.size() << " sizes)";
   if (deep_column)
-    out << ", *" << fixed(growth_exponent(x_all, y_all), 2) << "* with max_fences 1000 (" << x_all.size() << " sizes)";
-  out << "; fences grow as N^" << fixed(growth_exponent(x_fences, y_fences), 2) << ".";
+    out << ", *" << fixed(growth_exponent(x_all, y_all), 2) << "* over every size designed with either limit ("
+        << x_all.size() << " sizes)";
+  out << "; the number of fences grows as N^" << fixed(growth_exponent(x_fences, y_fences), 2) << ".";
   bool stopped = false;
   for (const auto& row : growth)
     if (row.standard.outcome == Outcome::timeout || (row.deep && row.deep->outcome == Outcome::timeout)) stopped = true;
   if (stopped)
     out << " A design stopped after " << fixed(guard_seconds, 0)
-        << " s; the larger sizes of its column were skipped.";
+        << " s; the larger sizes with the same max_fences were skipped.";
   out << "\n\n";
 
   // Targets.
@@ -758,6 +760,7 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
 
 int main(int argc, char** argv) {
   bool quick = false;
+  bool only_example = false;
   std::size_t only_stable = 0;
   std::size_t max_fences = 0;
   int only_repetitions = 0;
@@ -774,6 +777,8 @@ int main(int argc, char** argv) {
     try {
       if (arg == "--quick") {
         quick = true;
+      } else if (arg == "--example") {
+        only_example = true;
       } else if (arg == "--stable") {
         only_stable = std::stoul(value());
         if (only_stable < 3) throw std::invalid_argument("--stable is at least 3");
@@ -794,11 +799,12 @@ int main(int argc, char** argv) {
       } else if (arg == "--part") {
         part_path = value();
       } else if (arg == "--help" || arg == "-h") {
-        std::cout << "Usage: bench_fence [--quick] [--stable N] [--max-fences M] [--repetitions R] [--timeout S]\n"
-                     "                   [--jitter J] [--no-guard] [--part FILE]\n"
+        std::cout << "Usage: bench_fence [--quick] [--example] [--stable N] [--max-fences M] [--repetitions R]\n"
+                     "                   [--timeout S] [--jitter J] [--no-guard] [--part FILE]\n"
                      "Times design_fences on seed 000's example part, a seeded suite of 31 random parts with 2 to 7\n"
                      "stable edges and near-regular polygons with 10 to 1000 stable edges; prints a Markdown section.\n"
                      "  --quick          example, 5 suite parts, N = 10 and 20, one repetition (a smoke run)\n"
+                     "  --example        only seed 000's example part; prints one line\n"
                      "  --stable N       only the near-regular polygon with N stable edges; prints one line\n"
                      "  --max-fences M   with --stable: Fence_options::max_fences (default 64)\n"
                      "  --repetitions R  at most R runs per design (default 11; 21 for the example part)\n"
@@ -818,13 +824,13 @@ int main(int argc, char** argv) {
 
   const std::string load_before = load_average();
   try {
-    if (only_stable != 0) {
-      const Analysed analysed = analyse(near_regular(only_stable), 1);
+    if (only_stable != 0 || only_example) {
+      const Analysed analysed = analyse(only_example ? example_part(part_path) : near_regular(only_stable), 1);
       partfeed::Fence_options options;
       if (max_fences != 0) options.max_fences = max_fences;
       const int repetitions = only_repetitions ? only_repetitions : 1;
       const Design_run run = timed_design(*analysed.push, options, repetitions);
-      std::cout << "near_regular N = " << only_stable << ": " << analysed.push->size() << " stable edges, analysis "
+      std::cout << analysed.part->name() << ": " << analysed.push->size() << " stable edges, analysis "
                 << milliseconds(analysed.analysis_seconds) << " ms, design (ms) " << time_cell(run) << " (median of "
                 << run.repetitions << "), " << run.fences << " fences, " << run.statistics.searches << " searches, "
                 << run.statistics.states_expanded << " states expanded, deepest layer " << run.statistics.layers << ", "

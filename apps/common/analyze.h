@@ -10,6 +10,6 @@ enum class Output_format { text, json };
 
 // Loads every file first, so that a bad file fails before anything is
 // printed; returns an Exit_status.
-int analyze_parts(const std::vector<std::string>& files, Output_format format);
+int analyze_parts(const std::vector<std::string>& files, Output_format format, double symmetry_tolerance_degrees);
 
 }  // namespace partfeed::cli

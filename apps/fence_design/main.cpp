@@ -5,11 +5,16 @@
 
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "common/analyze.h"
+#include "common/atomic_file.h"
 #include "common/cli.h"
+#include "common/load.h"
 #include "common/parallel.h"
+#include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
+#include "partfeed/fence_drawing.h"
 #include "partfeed/fence_report.h"
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
@@ -45,6 +50,10 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     app.add_option("PART", files, "Part files (JSON or WKT); several give one result per part, in order")->required();
     app.add_flag("--analyze", analyze, "Print the part analysis (hull, stable orientations, symmetry) instead of a design");
+    double symmetry_tolerance = partfeed::default_symmetry_tolerance_degrees;
+    app.add_option("--symmetry-tolerance", symmetry_tolerance,
+                   "Degrees within which the push function counts as symmetric (default 0.01)")
+        ->check(CLI::Range(0.0, 0.999));
     app.add_option("--format", format, "Output format: text or json (JSON Lines for several parts)")
         ->check(CLI::IsMember({"text", "json"}));
     app.add_option("--min-fence-angle", options.min_fence_angle_degrees, "Lower bound on |f| in degrees (default 0, open)")
@@ -68,6 +77,13 @@ int main(int argc, char** argv) {
     auto* trials_option =
         app.add_option("--trials", trials, "Monte Carlo trials per part")->check(CLI::Range(1, 100000000));
     app.add_option("--seed", seed, "Monte Carlo seed (default 1)");
+    std::string svg_file;
+    double belt_width = 0;
+    auto* svg_option = app.add_option(
+        "--svg", svg_file, "Also draw the design to scale on its belt, with r and F beside it, as SVG (one part file)");
+    app.add_option("--belt-width", belt_width, "Belt width for --svg, in part units (default: about 3 part diameters)")
+        ->check(CLI::PositiveNumber)
+        ->needs(svg_option);
     noise_option->needs(trials_option);
     trials_option->needs(noise_option);
     try {
@@ -80,18 +96,51 @@ int main(int argc, char** argv) {
       return bad_input;
     }
     const Output_format output = format == "json" ? Output_format::json : Output_format::text;
-    if (analyze) return analyze_parts(files, output);
+    if (!svg_file.empty()) {
+      const char* refusal = analyze                 ? "--svg draws a design, not an analysis (--analyze)"
+                            : options.unconstrained ? "--svg draws fences on a belt; a push plan (--unconstrained) has none"
+                            : files.size() != 1     ? "--svg takes one part file"
+                                                    : nullptr;
+      if (refusal) {
+        std::cerr << "fence_design: " << refusal << " (see --help)\n";
+        return bad_input;
+      }
+      // Before any design work: a bad path should not cost a search.
+      check_writable(svg_file);
+    }
+    if (analyze) return analyze_parts(files, output, symmetry_tolerance);
     if (final_edge > 0) options.final_edge = final_edge;
     options.validate();
 
     std::vector<Job> jobs;
-    for (const auto& file : files) jobs.push_back({load_part(file), std::nullopt, {}, std::nullopt});
+    for (const auto& file : files) jobs.push_back({load_part_reporting_warnings(file), std::nullopt, {}, std::nullopt});
+    if (belt_width > 0 && belt_width <= jobs.front().part.diameter()) {
+      std::ostringstream message;
+      message << "--belt-width " << belt_width << " is not wider than the part, whose diameter is "
+              << jobs.front().part.diameter();
+      throw Invalid_option(message.str());
+    }
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];
-      job.push.emplace(job.part);
+      job.push.emplace(job.part, symmetry_tolerance);
       job.design = design_fences(*job.push, options);
       if (trials > 0) job.noise = simulate_fence_noise(*job.push, job.design, options, noise_sigma, trials, seed);
     });
+
+    // Written before the result is printed, so that a failed write leaves
+    // neither a file nor a result that seems to go with one. No design: no file.
+    if (!svg_file.empty() && jobs.front().design.status == Fence_design::Status::designed) {
+      const Job& job = jobs.front();
+      Fence_drawing_options drawing;
+      drawing.belt_width = belt_width;
+      const Fence_layout layout = fence_layout(job.part, *job.push, job.design, drawing);
+      if (!layout.fits) {
+        std::cerr << "fence_design: warning: a belt " << layout.belt_width << " wide is too narrow for this design";
+        if (layout.narrowest_fitting_belt > 0) std::cerr << "; it needs about " << layout.narrowest_fitting_belt;
+        std::cerr << " (the drawing marks the fences that do not fit)\n";
+      }
+      write_file_atomically(svg_file, fence_design_svg(job.part, *job.push, job.design, drawing));
+    }
 
     int status = design_found;
     for (std::size_t i = 0; i < jobs.size(); ++i) {

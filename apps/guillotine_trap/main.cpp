@@ -7,6 +7,7 @@
 
 #include "common/analyze.h"
 #include "common/cli.h"
+#include "partfeed/push_function.h"
 
 int main(int argc, char** argv) {
   using namespace partfeed::cli;
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
     std::string format = "text";
     app.add_option("PART", files, "Part files (JSON or WKT)")->required();
     app.add_flag("--analyze", analyze, "Print the part analysis: hull, stable orientations, symmetry");
+    double symmetry_tolerance = partfeed::default_symmetry_tolerance_degrees;
+    app.add_option("--symmetry-tolerance", symmetry_tolerance,
+                   "Degrees within which the push function counts as symmetric (default 0.01)")
+        ->check(CLI::Range(0.0, 0.999));
     app.add_option("--format", format, "Output format")->check(CLI::IsMember({"text", "json"}));
     try {
       app.parse(argc, argv);
@@ -32,6 +37,6 @@ int main(int argc, char** argv) {
       std::cerr << "guillotine_trap: trap design is not available in this version; use --analyze\n";
       return bad_input;
     }
-    return analyze_parts(files, format == "json" ? Output_format::json : Output_format::text);
+    return analyze_parts(files, format == "json" ? Output_format::json : Output_format::text, symmetry_tolerance);
   });
 }

@@ -52,8 +52,10 @@ Part_description parse_part_wkt(const std::string& text, const std::string& sour
 Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
 
 // read_part_description, then the Part (throws Invalid_part for bad geometry,
-// its message prefixed with the path). The description's units and warnings
-// are not kept; call read_part_description to report them.
-Part load_part(const std::string& path, const Part_limits& limits = Part_limits());
+// its message prefixed with the path). When `warnings` is given, the file's
+// warnings (such as unknown keys) are appended to it, each prefixed with the
+// path.
+Part load_part(const std::string& path, const Part_limits& limits = Part_limits(),
+               std::vector<std::string>* warnings = nullptr);
 
 }  // namespace partfeed

@@ -28,11 +28,13 @@ struct Stable_orientation {
   Stable_orientation() : basin(Arc::full_circle()) {}
 };
 
-// Symmetry tolerance: two orientations whose push-function structure agrees to
-// within this many degrees cannot be told apart by any device; exact rational
-// outlines cannot have 3- or 6-fold symmetry, so CAD outlines of regular
-// polygons are symmetric only to within rounding.
-constexpr double default_symmetry_tolerance_degrees = 1e-4;
+// Symmetry tolerance: orientations whose push-function structure agrees to
+// within this many degrees cannot be told apart by any fence (whose
+// tolerances are degrees). Exact rational outlines cannot have 3- or 6-fold
+// symmetry, so CAD outlines of regular polygons are symmetric only to within
+// rounding: 6 decimals on a part of radius 1/2 already move directions by
+// about 7e-4 degrees.
+constexpr double default_symmetry_tolerance_degrees = 0.01;
 
 class Push_function {
  public:
@@ -62,6 +64,7 @@ class Push_function {
   // tolerance; exact when symmetry_is_exact().
   int symmetry_order() const { return symmetry_order_; }
   bool symmetry_is_exact() const { return symmetry_is_exact_; }
+  double symmetry_tolerance_degrees() const { return symmetry_tolerance_degrees_; }
 
   // r(theta), numeric, for plots and brute-force checks.
   double radius(double theta_radians) const;
@@ -74,6 +77,7 @@ class Push_function {
   std::vector<Stable_orientation> stable_;
   int symmetry_order_ = 1;
   bool symmetry_is_exact_ = true;
+  double symmetry_tolerance_degrees_ = default_symmetry_tolerance_degrees;
 };
 
 }  // namespace partfeed

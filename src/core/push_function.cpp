@@ -85,6 +85,9 @@ Push_function::Push_function(const Part& part, double symmetry_tolerance_degrees
 }
 
 void Push_function::find_symmetry(double tolerance_degrees) {
+  if (!(tolerance_degrees >= 0) || tolerance_degrees >= 1)
+    throw std::invalid_argument("the symmetry tolerance must lie in [0, 1) degrees");
+  symmetry_tolerance_degrees_ = tolerance_degrees;
   const std::size_t n = stable_.size();
   for (std::size_t k = n; k >= 2; --k) {
     if (n % k != 0) continue;

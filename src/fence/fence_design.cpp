@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "fence/arc_geometry.h"
@@ -14,6 +15,16 @@ namespace partfeed {
 using fence_detail::Arc_state;
 using fence_detail::Belt_model;
 using fence_detail::Open_arc;
+
+namespace {
+
+std::string degrees_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
 
 const char* wall_name(Wall wall) {
   switch (wall) {
@@ -42,9 +53,9 @@ void Fence_options::validate() const {
   if (fence_friction < 0) throw Invalid_option("the fence friction must not be negative");
   const auto bounds = fence_detail::fence_angle_bounds(*this);
   if (!unconstrained && bounds.low >= bounds.high)
-    throw Invalid_option("no fence angle is admissible: the lower bound " + std::to_string(bounds.low) +
+    throw Invalid_option("no fence angle is admissible: the lower bound " + degrees_text(bounds.low) +
                          " degrees (minimum fence angle or atan(friction)) is not below the maximum " +
-                         std::to_string(bounds.high) + " degrees");
+                         degrees_text(bounds.high) + " degrees");
   if (tail_lag_degrees < 0 || tail_lag_degrees >= 90) throw Invalid_option("the tail lag must lie in [0, 90) degrees");
   if (min_tolerance_degrees < 0 || min_tolerance_degrees >= 180)
     throw Invalid_option("the minimum tolerance must lie in [0, 180) degrees");
@@ -92,8 +103,9 @@ std::vector<Fence> fences_from_path(const Design_context& context, const std::ve
     fence.fence_angle_degrees = context.belt.push_plan ? fence.push_direction_degrees : fence.push_direction_degrees - 270.0;
     fence.admissible_low = window.low;
     fence.admissible_high = window.high;
+    // The interval as increasing numbers: (270, 360), not (270, 0).
     fence.admissible_low_degrees = window.low.degrees();
-    fence.admissible_high_degrees = window.high.degrees();
+    fence.admissible_high_degrees = fence.admissible_low_degrees + window.width_degrees();
     fence.tolerance_degrees = window.is_full ? 180.0 : fence_detail::distance_to_nearer_end(window, fence.push_direction);
     fences.push_back(std::move(fence));
   }
@@ -142,7 +154,7 @@ std::string no_design_reason(const Design_context& context, double base_threshol
   if (base_threshold > 0) {
     const auto relaxed = checked_search(problem, 0.0, statistics);
     if (relaxed.found)
-      reason = "no design has every tolerance and tail margin above " + std::to_string(base_threshold) +
+      reason = "no design has every tolerance and tail margin above " + degrees_text(base_threshold) +
                " degrees; without that requirement the shortest design has " + std::to_string(relaxed.fences.size()) +
                " fences";
   }

@@ -5,6 +5,8 @@ add_library(partfeed_io
   part_file.cpp
   analysis_report.cpp
   fence_report.cpp
+  svg_writer.cpp
+  fence_drawing.cpp
 )
 add_library(partfeed::io ALIAS partfeed_io)
 set_target_properties(partfeed_io PROPERTIES EXPORT_NAME io OUTPUT_NAME partfeed_io)

@@ -11,7 +11,7 @@ namespace partfeed {
 
 namespace {
 
-nlohmann::json exact_pair(const Rational& x, const Rational& y) { return {x.get_str(), y.get_str()}; }
+nlohmann::json exact_pair(const Rational& x, const Rational& y) { return nlohmann::json::array({x.get_str(), y.get_str()}); }
 
 nlohmann::json point_json(const Rational_point& p) { return exact_pair(p.x, p.y); }
 
@@ -28,7 +28,8 @@ std::string analysis_json(const Part& part, const Push_function& push) {
         {"basin_deg", {rounded(s.basin.begin().degrees(), 9), rounded(s.basin.end().degrees(), 9)}},
         {"margin_cw_deg", rounded(s.margin_cw_degrees, 9)},
         {"margin_ccw_deg", rounded(s.margin_ccw_degrees, 9)},
-        {"edge", {point_json(s.edge_begin), point_json(s.edge_end)}},
+        // json::array: a braced pair of pairs would become an object.
+        {"edge", nlohmann::json::array({point_json(s.edge_begin), point_json(s.edge_end)})},
         {"radius", rounded(s.radius, 12)},
     });
   }
@@ -43,6 +44,7 @@ std::string analysis_json(const Part& part, const Push_function& push) {
       {"stable_orientations", stable},
       {"symmetry_order", push.symmetry_order()},
       {"symmetry_exact", push.symmetry_is_exact()},
+      {"symmetry_tolerance_deg", push.symmetry_tolerance_degrees()},
   };
   return out.dump();
 }
@@ -70,8 +72,10 @@ std::string analysis_text(const Part& part, const Push_function& push) {
                   decimal(s.radius, 4).c_str(), s.contact_normal.exact_string().c_str());
     out << line;
   }
-  out << "\nsymmetry order " << push.symmetry_order()
-      << (push.symmetry_order() == 1 ? "" : push.symmetry_is_exact() ? " (exact)" : " (to within 1e-4 degrees)") << "\n";
+  out << "\nsymmetry order " << push.symmetry_order();
+  if (push.symmetry_order() > 1)
+    out << (push.symmetry_is_exact() ? " (exact)" : " (to within " + decimal(push.symmetry_tolerance_degrees(), 4) + " degrees)");
+  out << "\n";
   return out.str();
 }
 

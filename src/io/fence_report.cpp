@@ -34,7 +34,7 @@ std::string fence_design_json(const Part& part, const Push_function& push, const
         {"fence_angle_deg", rounded(f.fence_angle_degrees, 6)},
         {"tolerance_deg", rounded(f.tolerance_degrees, 6)},
         {"admissible_push_direction_deg", {rounded(f.admissible_low_degrees, 6), rounded(f.admissible_high_degrees, 6)}},
-        {"push_direction_exact", {f.push_direction.x().get_str(), f.push_direction.y().get_str()}},
+        {"push_direction_exact", nlohmann::json::array({f.push_direction.x().get_str(), f.push_direction.y().get_str()})},
         {"resting_orientations", f.resting_orientations},
     };
     if (f.wall == Wall::none)
@@ -79,8 +79,8 @@ std::string fence_design_text(const Part& part, const Push_function& push, const
     return out.str();
   }
   const bool push_plan = !design.fences.empty() && design.fences.front().wall == Wall::none;
-  out << (push_plan ? "push plan: " : "fence design: ") << design.fences.size() << (design.fences.size() == 1 ? " push" : " pushes")
-      << ", the fewest possible\n\n";
+  const char* unit = push_plan ? (design.fences.size() == 1 ? " push" : " pushes") : (design.fences.size() == 1 ? " fence" : " fences");
+  out << (push_plan ? "push plan: " : "fence design: ") << design.fences.size() << unit << ", the fewest possible\n\n";
   char line[256];
   if (push_plan) {
     std::snprintf(line, sizeof line, "  %5s  %14s  %12s  %s\n", "push", "direction", "tolerance", "resting orientations");

@@ -56,8 +56,10 @@ Part_description read_part_description(const std::string& path, const Part_limit
   return starts_with_polygon(text) ? parse_part_wkt(text, path, limits) : parse_part_json(text, path, limits);
 }
 
-Part load_part(const std::string& path, const Part_limits& limits) {
+Part load_part(const std::string& path, const Part_limits& limits, std::vector<std::string>* warnings) {
   Part_description description = read_part_description(path, limits);
+  if (warnings)
+    for (const auto& w : description.warnings) warnings->push_back(path + ": " + w);
   // Part's messages name vertices but not the file they came from.
   try {
     return Part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name),

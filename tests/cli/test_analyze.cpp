@@ -31,7 +31,10 @@ TEST_CASE("the analysis JSON gives the seed part's stable orientations", "[cli][
       CHECK(stable[i]["contact_normal_deg"].get<double>() == Approx(normals[i]).margin(0.005));
       CHECK(stable[i]["probability"].get<double>() == Approx(probabilities[i]).margin(0.001));
     }
-    CHECK(stable[0]["contact_normal_exact"] == nlohmann::json({"65", "14"}));
+    CHECK(stable[0]["contact_normal_exact"] == nlohmann::json::array({"65", "14"}));
+    // The edge the part rests on, exact, as a pair of points.
+    CHECK(stable[0]["edge"] == nlohmann::json::parse(R"([["1950", "0"], ["1250", "3250"]])"));
+    CHECK(json["hull"].size() == 5);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -81,8 +82,17 @@ int main(int argc, char** argv) {
     double belt_width = 0;
     auto* svg_option = app.add_option(
         "--svg", svg_file, "Also draw the design to scale on its belt, with r and F beside it, as SVG (one part file)");
+    const CLI::Validator positive_length(
+        [](std::string& text) -> std::string {
+          std::istringstream in(text);
+          double value = 0;
+          in >> value;
+          const bool number = in && (in >> std::ws).eof();
+          return number && std::isfinite(value) && value > 0 ? "" : "must be a positive number of part units, not " + text;
+        },
+        "POSITIVE");
     app.add_option("--belt-width", belt_width, "Belt width for --svg, in part units (default: about 3 part diameters)")
-        ->check(CLI::PositiveNumber)
+        ->check(positive_length)
         ->needs(svg_option);
     noise_option->needs(trials_option);
     trials_option->needs(noise_option);

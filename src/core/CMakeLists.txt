@@ -14,6 +14,13 @@ target_include_directories(partfeed_core PUBLIC
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(partfeed_core PUBLIC PkgConfig::GMPXX PRIVATE CGAL::CGAL $<BUILD_INTERFACE:partfeed_warnings>)
 target_compile_definitions(partfeed_core PRIVATE CGAL_LICENSE_ERROR)
+# GCC 12 reports -Wmaybe-uninitialized inside CGAL 5.5's Epic_converter
+# (std::pair of an optional-like direction) once it is inlined into the
+# kernel's filtered predicates at -O2; the warning is a false positive in
+# CGAL's header, not in partfeed, so it is silenced for this target only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(partfeed_core PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 if(PARTFEED_INSTALL)
   install(TARGETS partfeed_core EXPORT partfeedTargets)

@@ -1,4 +1,4 @@
-add_executable(fence_design main.cpp)
+add_executable(fence_design main.cpp check_fences.cpp)
 target_link_libraries(fence_design PRIVATE partfeed_cli_common partfeed_warnings)
 if(PARTFEED_INSTALL)
   install(TARGETS fence_design)

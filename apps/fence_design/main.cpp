@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "check_fences.h"
 #include "common/analyze.h"
 #include "common/atomic_file.h"
 #include "common/cli.h"
@@ -94,6 +95,12 @@ int main(int argc, char** argv) {
     app.add_option("--belt-width", belt_width, "Belt width for --svg, in part units (default: about 3 part diameters)")
         ->check(positive_length)
         ->needs(svg_option);
+    std::string check_angles;
+    auto* check_option = app.add_option("--check", check_angles,
+                                        "Verify given fences instead of designing: fence angles f in degrees, comma-separated, "
+                                        "in the order the part meets them (push directions with --unconstrained); "
+                                        "exit 0 if they orient the part, 1 if not");
+    check_option->excludes(svg_option);
     noise_option->needs(trials_option);
     trials_option->needs(noise_option);
     try {
@@ -121,6 +128,7 @@ int main(int argc, char** argv) {
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
     if (final_edge > 0) options.final_edge = final_edge;
     options.validate();
+    if (!check_angles.empty()) return check_fences(files, check_angles, options, output, symmetry_tolerance);
 
     std::vector<Job> jobs;
     for (const auto& file : files) jobs.push_back({load_part_reporting_warnings(file), std::nullopt, {}, std::nullopt});

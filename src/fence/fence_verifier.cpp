@@ -189,7 +189,10 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
   proof << "every initial orientation leaves in orientation " << result.final_orientations.front();
   if (result.final_orientations.size() > 1 || push.symmetry_order() > 1)
     proof << " or one of its " << push.symmetry_order() << " symmetric equivalents";
-  proof << ", for every fence set anywhere inside its interval";
+  const bool all_exact = std::all_of(fences.begin(), fences.end(), [](const Fence& f) {
+    return f.admissible_low == f.admissible_high && f.push_direction == f.admissible_low;
+  });
+  proof << (all_exact ? ", with every fence set exactly at its angle" : ", for every fence set anywhere inside its interval");
   result.message = proof.str();
   return result;
 }

@@ -115,4 +115,30 @@ std::string fence_design_text(const Part& part, const Push_function& push, const
   return out.str();
 }
 
+std::string fence_check_json(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Fence& f : fences)
+    list.push_back({{"index", f.index},
+                    {"push_direction_deg", rounded(f.push_direction_degrees, 6)},
+                    {"wall", wall_name(f.wall)},
+                    {"fence_angle_deg", rounded(f.fence_angle_degrees, 6)}});
+  nlohmann::json out = {{"part", part.name()},
+                        {"status", verification.passed ? "orients" : "fails"},
+                        {"fences", list},
+                        {"verification", verification.message}};
+  out["final_orientations"] = verification.final_orientations;
+  return out.dump();
+}
+
+std::string fence_check_text(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification) {
+  std::ostringstream out;
+  out << "part " << part.name() << ": checking " << fences.size() << (fences.size() == 1 ? " fence" : " fences")
+      << " set exactly at\n";
+  for (const Fence& f : fences)
+    out << "  fence " << f.index << ": " << wall_name(f.wall) << " wall, f = " << decimal(f.fence_angle_degrees, 3)
+        << ", push direction " << decimal(f.push_direction_degrees, 3) << "\n";
+  out << (verification.passed ? "orients: " : "fails: ") << verification.message << "\n";
+  return out.str();
+}
+
 }  // namespace partfeed

@@ -81,3 +81,19 @@ TEST_CASE("Monte Carlo noise reports the share of oriented parts", "[cli][fence]
   CHECK(json["noise"]["trials"] == 500);
   CHECK(json["noise"]["share"].get<double>() > 0.99);
 }
+
+TEST_CASE("the check option verifies the seed's published design", "[cli][fence][check]") {
+  // Seed 000's Fig. 3, met f4 = 30.0 first (MODEL.md section 3).
+  const auto given = run_command(FENCE_DESIGN_BINARY, {"--check", "30,-41.9,-27.9,-57.2", part("seed000_example.json")});
+  CHECK(given.status == 0);
+  CHECK_THAT(given.out, Catch::Matchers::Contains("orients: every initial orientation leaves in orientation 3"));
+  const auto centroid =
+      run_command(FENCE_DESIGN_BINARY, {"--check", "30,-41.9,-27.9,-57.2", "--format", "json", part("seed000_example_centroid.json")});
+  CHECK(centroid.status == 1);
+  const auto json = nlohmann::json::parse(centroid.out);
+  CHECK(json["status"] == "fails");
+  CHECK(json["final_orientations"].empty());
+  CHECK_THAT(json["verification"].get<std::string>(), Catch::Matchers::Contains("{1, 4}"));
+  CHECK(run_command(FENCE_DESIGN_BINARY, {"--check", "30,abc", part("seed000_example.json")}).status == 2);
+  CHECK(run_command(FENCE_DESIGN_BINARY, {"--check", "95", part("seed000_example.json")}).status == 2);
+}

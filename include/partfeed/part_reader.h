@@ -46,6 +46,11 @@ Part_description parse_part_json(const std::string& text, const std::string& sou
 Part_description parse_part_wkt(const std::string& text, const std::string& source,
                                 const Part_limits& limits = Part_limits());
 
+// Parse part text in either format: WKT when its first non-blank text is
+// "POLYGON" (any case), JSON otherwise. `source` names it in messages.
+Part_description parse_part_text(const std::string& text, const std::string& source,
+                                 const Part_limits& limits = Part_limits());
+
 // Reads a file: WKT when its first non-blank text is "POLYGON" (any case),
 // JSON otherwise. Throws Parse_error for missing, unreadable or malformed
 // files and directories, Limit_exceeded beyond `limits`.

@@ -99,6 +99,8 @@ class Svg_writer {
  private:
   void include(Svg_point p, double grow = 0);
   std::string point(Svg_point p) const;
+  // The points as "x,y x,y ...", skipping repeats, growing the bounds.
+  std::string point_list(const std::vector<Svg_point>& points, double margin);
   std::string style_attributes(const Svg_style& style) const;
 
   int decimals_ = 2;

@@ -51,9 +51,12 @@ bool starts_with_polygon(const std::string& text) {
 
 }  // namespace
 
+Part_description parse_part_text(const std::string& text, const std::string& source, const Part_limits& limits) {
+  return starts_with_polygon(text) ? parse_part_wkt(text, source, limits) : parse_part_json(text, source, limits);
+}
+
 Part_description read_part_description(const std::string& path, const Part_limits& limits) {
-  const std::string text = read_file(path);
-  return starts_with_polygon(text) ? parse_part_wkt(text, path, limits) : parse_part_json(text, path, limits);
+  return parse_part_text(read_file(path), path, limits);
 }
 
 Part load_part(const std::string& path, const Part_limits& limits, std::vector<std::string>* warnings) {

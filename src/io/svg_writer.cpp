@@ -159,8 +159,7 @@ void Svg_writer::line(Svg_point a, Svg_point b, const Svg_style& style) {
   include(b, style.stroke_width / 2);
 }
 
-void Svg_writer::polyline(const std::vector<Svg_point>& points, const Svg_style& style) {
-  if (points.empty()) return;
+std::string Svg_writer::point_list(const std::vector<Svg_point>& points, double margin) {
   std::string list;
   std::string previous;
   for (const Svg_point& p : points) {
@@ -169,23 +168,19 @@ void Svg_writer::polyline(const std::vector<Svg_point>& points, const Svg_style&
     if (text == previous) continue;
     list += (list.empty() ? "" : " ") + text;
     previous = std::move(text);
-    include(p, style.stroke_width / 2);
+    include(p, margin);
   }
-  body_ += "<polyline" + style_attributes(style) + " points=\"" + list + "\"/>\n";
+  return list;
+}
+
+void Svg_writer::polyline(const std::vector<Svg_point>& points, const Svg_style& style) {
+  if (points.empty()) return;
+  body_ += "<polyline" + style_attributes(style) + " points=\"" + point_list(points, style.stroke_width / 2) + "\"/>\n";
 }
 
 void Svg_writer::polygon(const std::vector<Svg_point>& points, const Svg_style& style) {
   if (points.empty()) return;
-  std::string list;
-  std::string previous;
-  for (const Svg_point& p : points) {
-    std::string text = point(p);
-    if (text == previous) continue;
-    list += (list.empty() ? "" : " ") + text;
-    previous = std::move(text);
-    include(p, style.stroke_width / 2);
-  }
-  body_ += "<polygon" + style_attributes(style) + " points=\"" + list + "\"/>\n";
+  body_ += "<polygon" + style_attributes(style) + " points=\"" + point_list(points, style.stroke_width / 2) + "\"/>\n";
 }
 
 void Svg_writer::path(const Svg_path& path, const Svg_style& style) {

@@ -14,16 +14,12 @@ extern char** environ;
 
 namespace partfeed::test {
 
-namespace {
-
-std::string slurp(const std::string& path) {
+std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 Command_result run_command(const std::string& program, const std::vector<std::string>& arguments) {
   char out_path[] = "/tmp/partfeed_cli_out_XXXXXX";
@@ -51,8 +47,8 @@ Command_result run_command(const std::string& program, const std::vector<std::st
     waitpid(pid, &status, 0);
     result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  result.out = slurp(out_path);
-  result.err = slurp(err_path);
+  result.out = read_file(out_path);
+  result.err = read_file(err_path);
   std::remove(out_path);
   std::remove(err_path);
   if (spawned != 0) throw std::runtime_error("cannot run " + program);

@@ -15,4 +15,7 @@ struct Command_result {
 // Runs `program` with `arguments` (no shell parsing of the arguments).
 Command_result run_command(const std::string& program, const std::vector<std::string>& arguments);
 
+// The whole content of a file ("" when it cannot be read).
+std::string read_file(const std::string& path);
+
 }  // namespace partfeed::test

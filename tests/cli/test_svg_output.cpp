@@ -50,13 +50,6 @@ class Scratch_folder {
   std::string path_;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("option --svg writes the drawing and leaves no temporary file", "[cli][svg]") {
@@ -66,7 +59,7 @@ TEST_CASE("option --svg writes the drawing and leaves no temporary file", "[cli]
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Matchers::Contains("fence design"));  // the result is still printed
-  const std::string drawing = slurp(svg);
+  const std::string drawing = partfeed::test::read_file(svg);
   CHECK(drawing.rfind("<svg", 0) == 0);
   CHECK(drawing.find("</svg>") != std::string::npos);
   CHECK(folder.entries() == std::vector<std::string>{"seed.svg"});
@@ -83,7 +76,7 @@ TEST_CASE("option --svg replaces an existing file, and works with --format json"
   const auto r = run_command(FENCE_DESIGN_BINARY, {"--format", "json", "--svg", svg, part("seed000_example.json")});
   INFO(r.err);
   REQUIRE(r.status == 0);
-  CHECK(slurp(svg).rfind("<svg", 0) == 0);
+  CHECK(partfeed::test::read_file(svg).rfind("<svg", 0) == 0);
   CHECK(folder.entries() == std::vector<std::string>{"old.svg"});
 }
 
@@ -93,7 +86,7 @@ TEST_CASE("option --belt-width sets the drawn belt", "[cli][svg]") {
   const auto r = run_command(FENCE_DESIGN_BINARY, {"--svg", svg, "--belt-width", "20000", part("seed000_example.json")});
   INFO(r.err);
   REQUIRE(r.status == 0);
-  const std::string drawing = slurp(svg);
+  const std::string drawing = partfeed::test::read_file(svg);
   const auto wall = drawing.find("class=\"wall\"");
   REQUIRE(wall != std::string::npos);
   CHECK_THAT(drawing.substr(wall), Catch::Matchers::Contains("x1=\"20000\""));

@@ -137,13 +137,20 @@ fence_detail::Search_problem search_problem(const Design_context& context, int s
   return problem;
 }
 
-fence_detail::Search_outcome checked_search(const fence_detail::Search_problem& problem, double threshold,
+fence_detail::Search_outcome counted_search(const fence_detail::Search_problem& problem, double threshold,
                                             Fence_search_statistics& statistics) {
   fence_detail::Search_outcome outcome = fence_detail::search_fences(problem, threshold);
   ++statistics.searches;
   statistics.states_expanded += outcome.states_expanded;
   statistics.layers = std::max(statistics.layers, outcome.layers);
   statistics.exact_decisions += outcome.exact_decisions;
+  return outcome;
+}
+
+// A search whose limits are the user's: reaching one is an error.
+fence_detail::Search_outcome checked_search(const fence_detail::Search_problem& problem, double threshold,
+                                            Fence_search_statistics& statistics) {
+  fence_detail::Search_outcome outcome = counted_search(problem, threshold, statistics);
   if (outcome.limit_reached) throw Limit_exceeded(outcome.limit_message);
   return outcome;
 }
@@ -213,11 +220,15 @@ Fence_design design_with_symmetry(const Design_context& context, int symmetry_or
   // shortest length is still reached (the length never drops as q grows).
   // Each design found lifts the lower bound to its own bottleneck.
   const std::size_t shortest = best.fences.size();
+  // A bisection step only asks whether the shortest length is still reached,
+  // so it never looks deeper; reaching a limit there means "not reached".
+  fence_detail::Search_problem bisection_problem = problem;
+  bisection_problem.max_fences = shortest;
   double feasible = std::max(base_threshold, path_quality(context, best.fences));
   double infeasible = quality_upper_bound(context) + options.optimisation_precision_degrees;
   while (infeasible - feasible > options.optimisation_precision_degrees) {
     const double middle = 0.5 * (feasible + infeasible);
-    auto outcome = checked_search(problem, middle, design.statistics);
+    auto outcome = counted_search(bisection_problem, middle, design.statistics);
     if (outcome.found && outcome.fences.size() == shortest) {
       feasible = std::max(middle, path_quality(context, outcome.fences));
       best = std::move(outcome);

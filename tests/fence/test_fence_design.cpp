@@ -184,3 +184,15 @@ TEST_CASE("Monte Carlo fence noise is deterministic and small noise keeps parts 
   const auto wild = simulate_fence_noise(push, design, Fence_options(), 40.0, 2000, 42);
   CHECK(wild.share() < 1.0);
 }
+
+TEST_CASE("a design as long as the depth limit is not lost to the bottleneck optimisation", "[fence]") {
+  // The seed part needs 4 fences. With the limit at exactly 4, the
+  // bisection's searches at thresholds no 4-fence design meets must stop at
+  // 4 fences instead of reporting the limit (they used to throw).
+  const Push_function push(data_part("seed000_example.json"));
+  Fence_options options;
+  options.max_fences = 4;
+  const Fence_design design = design_fences(push, options);
+  CHECK(design.status == Fence_design::Status::designed);
+  CHECK(design.verification.passed);
+}

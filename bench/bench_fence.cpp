@@ -67,6 +67,7 @@
 #include <sched.h>
 #endif
 
+#include "machine.h"
 #include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
 #include "partfeed/part.h"
@@ -378,52 +379,11 @@ Design_run timed_design(const partfeed::Push_function& push, const partfeed::Fen
 
 // ---------------------------------------------------------------- machine
 
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.compare(0, 10, "model name") != 0) continue;
-    const std::size_t colon = line.find(':');
-    if (colon == std::string::npos) break;
-    const std::size_t begin = line.find_first_not_of(" \t", colon + 1);
-    return begin == std::string::npos ? "unknown" : line.substr(begin);
-  }
-  return "unknown";
-}
-
-unsigned available_cpus() {
-#ifdef __linux__
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof(set), &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
-#endif
-  return std::thread::hardware_concurrency();
-}
-
-std::string compiler() {
-#if defined(__clang__)
-  return std::string("Clang ") + __VERSION__;
-#elif defined(__GNUC__)
-  return std::string("GCC ") + __VERSION__;
-#else
-  return "unknown";
-#endif
-}
-
-std::string load_average() {
-  std::ifstream loadavg("/proc/loadavg");
-  double one_minute = 0;
-  if (!(loadavg >> one_minute)) return "unknown";
-  char text[16];
-  std::snprintf(text, sizeof(text), "%.2f", one_minute);
-  return text;
-}
-
-std::string utc_date() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  return text;
-}
+using partfeed::bench::available_cpus;
+using partfeed::bench::compiler;
+using partfeed::bench::cpu_model;
+using partfeed::bench::load_average;
+using partfeed::bench::utc_date;
 
 // ---------------------------------------------------------------- output
 

@@ -13,6 +13,7 @@ option(PARTFEED_BUILD_APPS "Build the command-line tools" ON)
 option(PARTFEED_BUILD_BENCH "Build the benchmarks" ${PARTFEED_IS_TOP_LEVEL})
 option(PARTFEED_INSTALL "Generate the install target" ${PARTFEED_IS_TOP_LEVEL})
 option(PARTFEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PARTFEED_FUZZ "Build libFuzzer harnesses (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,6 +24,16 @@ endif()
 
 if(PARTFEED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer harnesses (fuzz/, scripts/fuzz.sh): the whole library gets
+# coverage instrumentation and ASan/UBSan; only the harnesses link libFuzzer.
+if(PARTFEED_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PARTFEED_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -39,6 +50,9 @@ add_library(partfeed_warnings INTERFACE)
 target_compile_options(partfeed_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
+if(PARTFEED_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(PARTFEED_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -794,7 +794,9 @@ int main(int argc, char** argv) {
                 << milliseconds(analysed.analysis_seconds) << " ms, design (ms) " << time_cell(run) << " (median of "
                 << run.repetitions << "), " << run.fences << " fences, " << run.statistics.searches << " searches, "
                 << run.statistics.states_expanded << " states expanded, deepest layer " << run.statistics.layers << ", "
-                << run.statistics.exact_decisions << " exact decisions\n";
+                << run.statistics.exact_decisions << " exact decisions"
+                << (run.outcome == Outcome::depth_limit || run.outcome == Outcome::state_limit ? " (" + run.message + ")" : "")
+                << "\n";
       return 0;
     }
     const int repetitions = only_repetitions ? only_repetitions : quick ? 1 : 11;

@@ -8,6 +8,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   python3
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -1,0 +1,68 @@
+// libFuzzer harness for the fence designer: the input is a part file (WKT
+// when its first non-blank text is "POLYGON", JSON otherwise, as
+// read_part_description decides), read under small limits; then the push
+// function, design_fences with default options except a small search limit,
+// and verify_fence_design on every design returned. partfeed::Error
+// (including Limit_exceeded) is fine; any other exception, a crash, a
+// sanitizer report, a hang (-timeout), or a returned design that its own
+// verifier rejects is a finding. See fuzz/README.md.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+#include "partfeed/errors.h"
+#include "partfeed/fence_design.h"
+#include "partfeed/part.h"
+#include "partfeed/part_reader.h"
+#include "partfeed/push_function.h"
+
+namespace {
+
+// Keep each run short: the designer's cost grows with the number of stable
+// orientations and the size of the coordinates, which the reader harness
+// already covers at full size.
+constexpr std::size_t max_input_bytes = 4096;
+constexpr std::size_t max_vertices = 64;
+constexpr std::size_t max_coordinate_bits = 256;
+constexpr std::size_t max_states = 20'000;
+
+[[noreturn]] void finding(const std::string& what) {
+  std::fprintf(stderr, "fuzz_fence_design: %s\n", what.c_str());
+  std::abort();
+}
+
+void design(const std::string& text) {
+  partfeed::Part_limits limits;
+  limits.max_vertices = max_vertices;
+  limits.max_coordinate_bits = max_coordinate_bits;
+  partfeed::Part_description description = partfeed::parse_part_text(text, "fuzz input", limits);
+  const partfeed::Part part(std::move(description.vertices), std::move(description.center_of_mass),
+                            std::move(description.name), limits);
+  const partfeed::Push_function push(part);
+
+  partfeed::Fence_options options;
+  options.max_states = max_states;
+  const partfeed::Fence_design result = partfeed::design_fences(push, options);
+  if (result.status != partfeed::Fence_design::Status::designed) return;
+
+  if (!result.verification.passed) finding("design_fences returned a design whose verification failed: " + result.verification.message);
+  if (result.fences.size() > options.max_fences) finding("design_fences returned more than max_fences fences");
+  const partfeed::Fence_verification check = partfeed::verify_fence_design(push, result.fences, options);
+  if (!check.passed) finding("verify_fence_design rejects a design that design_fences returned: " + check.message);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > max_input_bytes) return 0;
+  try {
+    design(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const partfeed::Error&) {
+    // Parse_error, Invalid_part, Invalid_option or Limit_exceeded: documented.
+  }
+  return 0;
+}

@@ -1,0 +1,110 @@
+#pragma once
+// Guillotine traps (seed 003, MODEL.md section 4): a cut across a
+// vibratory-bowl track between two parallel lines at angle phi to the travel
+// direction, g apart, that lets the part pass in one stable orientation and
+// drops it in every other.
+//
+// Track frame: parts travel toward +x, the wall is y = 0, the track y > 0,
+// angles counter-clockwise from +x. Stable orientation j (numbered as in
+// Push_function, 1-based) rests on the wall: the part frame is turned by
+// alpha_j = 270 deg - (contact normal of j). Widths are in input units.
+//
+// The design is chosen on F_safe (Safe_function); before it is returned an
+// independent brute-force sweep in the track frame (no guillotine principle,
+// no cones) confirms that the preferred orientation passes and every other
+// falls, and checks every orientation under the physical rule too.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "partfeed/part.h"
+#include "partfeed/push_function.h"
+#include "partfeed/safe_function.h"
+
+namespace partfeed {
+
+struct Trap_options {
+  // The stable orientation to feed (1-based); 0: the most probable one that
+  // some trap can feed.
+  int orientation = 0;
+  // phi = 90 deg only (the gap trap of Berretty et al.).
+  bool gap_only = false;
+  // phi within [min_trap_angle_degrees, 180 - min_trap_angle_degrees];
+  // 0 <= value < 90 (0: the open interval (0, 180)).
+  double min_trap_angle_degrees = 0;
+};
+
+// Throws Invalid_option naming the option for out-of-range values, and for
+// an orientation past the part's last stable orientation.
+void validate(const Trap_options& options, const Push_function& push);
+
+struct Guillotine_trap {
+  double phi_degrees = 90;  // angle of the cut's lines to the travel direction, in (0, 180)
+  double width = 0;         // perpendicular distance between the lines
+  // With the other held: the cut still feeds for phi in [phi_min, phi_max]
+  // (within the allowed angles) and for widths in (width_min, width_max].
+  double phi_min_degrees = 90, phi_max_degrees = 90;
+  double width_min = 0, width_max = 0;
+  double phi_tolerance_degrees() const;  // distance from phi to the nearer end of its range
+  double width_tolerance() const;        // distance from width to the nearer end of its range
+  double opening_length() const;         // the cut measured along the track: width / sin(phi)
+};
+
+struct Trap_orientation {
+  int index = 0;                     // 1-based, as Push_function numbers them
+  double contact_normal_degrees = 0; // part frame
+  double alpha_degrees = 0;          // rotation from the part frame to the track, [0, 360)
+  double probability = 0;            // how often parts arrive in this orientation
+  double safe_width = 0;             // F_safe(alpha + 90 - phi) at the design's phi
+  bool passes = false;               // crosses the cut, under the seed's support-segment rule
+  // Under the physical rule (C inside the convex hull of the part over the
+  // track), from the brute-force sweep: true when this orientation would be
+  // carried across the cut.
+  bool physically_carried = false;
+  // Brute-force bounds on F_safe at this orientation (support-segment rule).
+  double sweep_width_lower = 0, sweep_width_upper = 0;
+};
+
+enum class Trap_status { designed, no_trap };
+
+enum class No_trap_reason {
+  none,
+  parallel_stable_edges,   // the preferred orientation is 180 deg from another: F_safe cannot tell them apart
+  no_separating_shift,     // no allowed phi gives the preferred orientation a wider safe width than all others
+  single_orientation,      // only one stable orientation: nothing to reject (any trap narrower than F_safe feeds)
+};
+
+struct Trap_design {
+  Trap_status status = Trap_status::no_trap;
+  int preferred = 0;                       // the orientation fed (or asked for)
+  std::vector<Trap_orientation> orientations;
+  Guillotine_trap trap;                    // designed: the trap; no_trap: the best phi found, width 0
+  No_trap_reason reason = No_trap_reason::none;
+  std::string message;                     // no_trap: why, in a sentence
+  int parallel_to = 0;                     // parallel_stable_edges: the other orientation
+  // no_separating_shift: at the best phi, the preferred orientation's safe
+  // width minus the largest other one (<= 0): how far short it falls.
+  double best_shortfall = 0;
+  bool verified = false;                   // the brute-force sweep confirmed the design
+  // Orientations that the seed's rule rejects but the physical rule carries
+  // across (a design that relies on them falling is wrong in practice).
+  std::vector<int> physical_disagreements;
+};
+
+// Designs the trap. Precondition: `safe` and `push` were built from `part`.
+// Throws Invalid_option for bad options (see validate). Throws
+// std::logic_error if the independent check rejects the design (a bug).
+Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,
+                                   const Trap_options& options = {});
+
+// The independent check of a trap T(phi, width) for a part: for every stable
+// orientation, whether it passes under both rules (brute-force sweep in the
+// track frame) and the sweep's bounds on its safe width.
+struct Trap_check {
+  std::vector<Trap_orientation> orientations;
+  bool feeds(int preferred) const;  // preferred passes, every other falls (support-segment rule)
+};
+Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width);
+
+}  // namespace partfeed

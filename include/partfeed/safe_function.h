@@ -1,0 +1,105 @@
+#pragma once
+// The safe function F_safe of a part (seed 003, MODEL.md section 4): for each
+// orientation alpha of the part on the track, the widest gap T(90 deg, g) it
+// crosses without falling or toppling, under the seed's support-segment rule.
+// By the guillotine principle the part in orientation alpha passes the trap
+// T(phi, g) iff g <= F_safe(alpha + 90 deg - phi). F_safe has period 180 deg.
+//
+// Frames: alpha is the counter-clockwise rotation from the part frame (input
+// coordinates, center of mass at the origin) to the track frame (travel
+// toward +x, the wall on y = 0). Widths are in the part's input units.
+//
+// The combinatorial structure (the star hull's edges, the support cones) is
+// exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
+// size.
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "partfeed/part.h"
+
+namespace partfeed {
+
+// What limits the safe width at an orientation.
+enum class Safe_bound_kind {
+  fall_forward,    // the part tips forward into the gap: the rightmost vertex is too close ahead of C
+  fall_backward,   // the part tips backward: the leftmost vertex is too close behind C
+  topple,          // no support segment of one support cone spans the gap (its shortest chord along the track)
+  topple_between,  // the chords that reach far enough behind C (one cone) do not reach far enough ahead (another)
+};
+
+// A support cone: the support segments whose end points lie on one pair of
+// opposite star-hull edges. Edges are 0-based indices into Part::vertices()
+// (edge i runs from vertex i to vertex i + 1); -1 when that side of C meets
+// no boundary (C outside the part, in a notch).
+struct Support_cone_edges {
+  long ahead_edge = -1;   // the edge at the chord's end that points along +x
+  long behind_edge = -1;  // the edge at its other end
+};
+
+struct Safe_bound {
+  Safe_bound_kind kind = Safe_bound_kind::fall_forward;
+  std::size_t hull_vertex = 0;     // fall_forward / fall_backward: 0-based index into Part::hull()
+  // topple: the cone; topple_between: the cone reaching behind C (both edges -1 when the bound is set just
+  // behind C, by the segments that reach behind C at all)
+  Support_cone_edges cone;
+  Support_cone_edges other_cone;   // topple_between: the cone reaching ahead of C
+};
+
+struct Safe_value {
+  double width = 0;
+  Safe_bound bound;
+};
+
+// A maximal interval of orientations over which one feature bounds F_safe.
+// Ends are located by bisection on the bounding feature to within
+// `Safe_function::break_tolerance_degrees`, between samples
+// `Safe_function::sample_step_degrees()` apart: a piece narrower than a
+// sample step can be missed by the walk (never by `at`, which evaluates
+// directly).
+struct Safe_piece {
+  double begin_degrees = 0;
+  double end_degrees = 0;
+  Safe_bound bound;
+};
+
+class Safe_function {
+ public:
+  // Builds the star hull and its support cones: O(n log n) for parts whose
+  // rays from C cross the boundary a bounded number of times.
+  explicit Safe_function(const Part& part);
+
+  // F_safe at alpha (degrees, any value) and what bounds it: O(n log n).
+  Safe_value at(double alpha_degrees) const;
+  double operator()(double alpha_degrees) const { return at(alpha_degrees).width; }
+
+  // F_safe at k * sample_step_degrees() for k = 0 .. sample_count - 1, over
+  // one period [0, 180) (computed once, on first use, by any thread).
+  static constexpr std::size_t sample_count = 1440;
+  static constexpr double sample_step_degrees() { return 180.0 / sample_count; }
+  const std::vector<double>& samples() const;
+  // The pieces over [0, 180), in order (computed once, on first use).
+  const std::vector<Safe_piece>& pieces() const;
+  static constexpr double break_tolerance_degrees = 1e-7;
+
+  // Number of star-hull pieces and support cones (for reports and benchmarks).
+  std::size_t star_hull_size() const;
+  std::size_t support_cone_count() const;
+  // The star hull's boundary, counter-clockwise, part frame (C at the origin).
+  std::vector<std::array<double, 2>> star_hull_outline() const;
+
+  // A sentence naming the feature, e.g. "hull vertex 3 falls forward".
+  std::string describe(const Safe_bound& bound) const;
+
+  struct Impl;
+
+ private:
+  // Shared and immutable once built (the lazy tables are guarded inside), so
+  // copies are cheap and a Safe_function may be read from several threads.
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace partfeed

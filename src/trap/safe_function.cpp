@@ -1,0 +1,196 @@
+#include "partfeed/safe_function.h"
+
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+#include "trap/safe_width.h"
+#include "trap/star_hull.h"
+#include "trap/support_cones.h"
+
+namespace partfeed {
+
+using trap_detail::Bound_kind;
+using trap_detail::no_edge;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846264338327950;
+constexpr double degree = pi / 180;
+
+long edge_id(std::size_t edge) { return edge == no_edge ? -1 : static_cast<long>(edge); }
+
+bool same_bound(const Safe_bound& a, const Safe_bound& b) {
+  return a.kind == b.kind && a.hull_vertex == b.hull_vertex && a.cone.ahead_edge == b.cone.ahead_edge &&
+         a.cone.behind_edge == b.cone.behind_edge && a.other_cone.ahead_edge == b.other_cone.ahead_edge &&
+         a.other_cone.behind_edge == b.other_cone.behind_edge;
+}
+
+}  // namespace
+
+struct Safe_function::Impl {
+  trap_detail::Star_hull star_hull;
+  std::vector<trap_detail::Support_cone> cones;
+  std::vector<std::array<double, 2>> hull;  // Part::hull() in the part frame
+  std::vector<std::size_t> input_indices;
+  std::size_t vertex_count = 0;
+
+  std::once_flag samples_built, pieces_built;
+  std::vector<double> samples;
+  std::vector<Safe_piece> pieces;
+
+  // The hull vertex farthest along `sign` * (+x) once turned by alpha.
+  std::size_t extreme_hull_vertex(double alpha, double sign) const {
+    const double c = std::cos(alpha), s = std::sin(alpha);
+    std::size_t best = 0;
+    double best_x = -INFINITY;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const double x = sign * (c * hull[i][0] - s * hull[i][1]);
+      if (x > best_x) best_x = x, best = i;
+    }
+    return best;
+  }
+
+  Support_cone_edges cone_edges(std::size_t cone) const {
+    if (cone >= cones.size()) return {};
+    return {edge_id(cones[cone].ahead.edge), edge_id(cones[cone].behind.edge)};
+  }
+
+  Safe_value evaluate(double alpha_degrees) const {
+    const double alpha = std::remainder(alpha_degrees, 360.0) * degree;
+    const trap_detail::Safe_width w = trap_detail::safe_width(cones, alpha);
+    Safe_value value;
+    value.width = w.width;
+    switch (w.kind) {
+      case Bound_kind::fall_forward:
+        value.bound.kind = Safe_bound_kind::fall_forward;
+        value.bound.hull_vertex = extreme_hull_vertex(alpha, +1);
+        break;
+      case Bound_kind::fall_backward:
+        value.bound.kind = Safe_bound_kind::fall_backward;
+        value.bound.hull_vertex = extreme_hull_vertex(alpha, -1);
+        break;
+      case Bound_kind::topple:
+        value.bound.kind = Safe_bound_kind::topple;
+        value.bound.cone = cone_edges(w.behind_cone);
+        break;
+      case Bound_kind::topple_between:
+        value.bound.kind = Safe_bound_kind::topple_between;
+        value.bound.cone = cone_edges(w.behind_cone);
+        value.bound.other_cone = cone_edges(w.ahead_cone);
+        break;
+    }
+    return value;
+  }
+
+  void build_samples() {
+    samples.resize(sample_count);
+    for (std::size_t k = 0; k < sample_count; ++k) samples[k] = evaluate(k * sample_step_degrees()).width;
+  }
+
+  void build_pieces() {
+    std::vector<Safe_bound> bounds(sample_count + 1);
+    for (std::size_t k = 0; k <= sample_count; ++k) bounds[k] = evaluate(k * sample_step_degrees()).bound;
+    Safe_piece current{0, 0, bounds[0]};
+    for (std::size_t k = 0; k < sample_count; ++k) {
+      double low = k * sample_step_degrees(), high = (k + 1) * sample_step_degrees();
+      Safe_bound at_low = bounds[k];
+      // Walk every change of bound between the two samples, left to right.
+      while (!same_bound(at_low, bounds[k + 1])) {
+        double a = low, b = high;
+        while (b - a > break_tolerance_degrees) {
+          const double middle = 0.5 * (a + b);
+          if (same_bound(evaluate(middle).bound, at_low))
+            a = middle;
+          else
+            b = middle;
+        }
+        current.end_degrees = b;
+        pieces.push_back(current);
+        low = b;
+        at_low = evaluate(b).bound;
+        current = {b, b, at_low};
+        if (high - low <= break_tolerance_degrees) break;
+      }
+    }
+    current.end_degrees = 180;
+    pieces.push_back(current);
+  }
+};
+
+Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>()) {
+  impl_->star_hull = trap_detail::build_star_hull(part);
+  impl_->cones = trap_detail::support_cones(impl_->star_hull);
+  for (const auto& v : part.hull()) {
+    const Rational dx = v.x - part.center_of_mass().x, dy = v.y - part.center_of_mass().y;
+    impl_->hull.push_back({dx.get_d(), dy.get_d()});
+  }
+  impl_->input_indices = part.input_indices();
+  impl_->vertex_count = part.vertices().size();
+}
+
+Safe_value Safe_function::at(double alpha_degrees) const { return impl_->evaluate(alpha_degrees); }
+
+const std::vector<double>& Safe_function::samples() const {
+  std::call_once(impl_->samples_built, [this] { impl_->build_samples(); });
+  return impl_->samples;
+}
+
+const std::vector<Safe_piece>& Safe_function::pieces() const {
+  std::call_once(impl_->pieces_built, [this] { impl_->build_pieces(); });
+  return impl_->pieces;
+}
+
+std::size_t Safe_function::star_hull_size() const { return impl_->star_hull.pieces.size(); }
+std::size_t Safe_function::support_cone_count() const { return impl_->cones.size(); }
+std::vector<std::array<double, 2>> Safe_function::star_hull_outline() const {
+  // Each piece's two ends; consecutive ends in one direction are joined by
+  // the radial jump between them, and pieces with no boundary pass through C.
+  std::vector<std::array<double, 2>> outline;
+  auto add = [&](double r, double theta) {
+    const std::array<double, 2> p{r * std::cos(theta), r * std::sin(theta)};
+    if (outline.empty() || outline.back() != p) outline.push_back(p);
+  };
+  for (const auto& piece : impl_->star_hull.pieces) {
+    add(trap_detail::radial_distance(piece, piece.begin), piece.begin);
+    add(trap_detail::radial_distance(piece, piece.end), piece.end);
+  }
+  return outline;
+}
+
+std::string Safe_function::describe(const Safe_bound& bound) const {
+  const Impl& impl = *impl_;
+  auto edge_name = [&](long edge) {
+    if (edge < 0) return std::string("no boundary (the center of mass is outside the part there)");
+    const std::size_t i = static_cast<std::size_t>(edge);
+    std::ostringstream out;
+    out << "edge " << impl.input_indices[i] << "-" << impl.input_indices[(i + 1) % impl.vertex_count];
+    return out.str();
+  };
+  auto cone_name = [&](const Support_cone_edges& cone) {
+    return "the support cone between " + edge_name(cone.ahead_edge) + " and " + edge_name(cone.behind_edge);
+  };
+  std::ostringstream out;
+  switch (bound.kind) {
+    case Safe_bound_kind::fall_forward:
+      out << "falls forward: hull vertex " << bound.hull_vertex << " is the part's front";
+      break;
+    case Safe_bound_kind::fall_backward:
+      out << "falls backward: hull vertex " << bound.hull_vertex << " is the part's rear";
+      break;
+    case Safe_bound_kind::topple:
+      out << "topples: the shortest chord of " << cone_name(bound.cone);
+      break;
+    case Safe_bound_kind::topple_between:
+      if (bound.cone.ahead_edge < 0 && bound.cone.behind_edge < 0)
+        out << "topples forward: of the support segments that reach behind C, " << cone_name(bound.other_cone)
+            << " reaches farthest ahead, short of the part's front";
+      else
+        out << "topples: " << cone_name(bound.cone) << " reaches behind C, " << cone_name(bound.other_cone)
+            << " ahead of it";
+      break;
+  }
+  return out.str();
+}
+
+}  // namespace partfeed

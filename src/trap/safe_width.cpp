@@ -1,0 +1,222 @@
+#include "trap/safe_width.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace partfeed::trap_detail {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846264338327950;
+constexpr double half_pi = pi / 2;
+constexpr double two_pi = 2 * pi;
+constexpr std::size_t none = static_cast<std::size_t>(-1);
+// Below this, a reach changes too little along its cone to tell a curve from
+// its corner; the corner (both largest reaches) then stands for the cone.
+constexpr double flat_slope = 1e-12;
+
+// A cone whose two reaches grow and shrink together: its corner (largest L,
+// largest R) dominates all its chords.
+struct Corner {
+  double behind = 0;  // L
+  double ahead = 0;   // R
+  std::size_t cone = 0;
+};
+
+// A cone whose front reach shrinks as its rear reach grows: R = x / (p x + q)
+// for x = L in [low, high], q < 0 < p.
+struct Curve {
+  double low = 0, ahead_at_low = 0;  // (La, Ra)
+  double high = 0;                   // Lb
+  double p = 0, q = 0;
+  std::size_t cone = 0;
+  bool saturated = false;
+
+  double ahead_at(double x) const { return x / (p * x + q); }
+};
+
+struct Reaches {
+  std::vector<Corner> corners;
+  std::vector<Curve> curves;
+};
+
+double reach(const Radial_piece& piece, double beta, double gamma) {
+  return radial_distance(piece, beta) * std::cos(gamma);
+}
+
+// The chords of `cone` whose front end points along the track within
+// (low, high) of +x, turned by alpha.
+void add_chords(const Support_cone& cone, std::size_t index, double low, double high, double alpha, Reaches& out) {
+  const double ahead_low = reach(cone.ahead, low - alpha, low);
+  const double ahead_high = reach(cone.ahead, high - alpha, high);
+  const double behind_low = reach(cone.behind, low - alpha + pi, low);
+  const double behind_high = reach(cone.behind, high - alpha + pi, high);
+  if (cone.ahead.edge != no_edge && cone.behind.edge != no_edge) {
+    // With t = tan(gamma): R = d1 / (A1 + B1 t) and L = d2 / (A2 + B2 t).
+    const double n1 = cone.ahead.normal + alpha, n2 = cone.behind.normal + alpha;
+    const double a1 = std::cos(n1), b1 = std::sin(n1), d1 = cone.ahead.distance;
+    const double a2 = -std::cos(n2), b2 = -std::sin(n2), d2 = cone.behind.distance;
+    if (b1 * b2 < 0 && std::fabs(b1) > flat_slope && std::fabs(b2) > flat_slope) {
+      Curve curve;
+      curve.q = b1 * d2 / (b2 * d1);
+      curve.p = (a1 - b1 * a2 / b2) / d1;
+      curve.cone = index;
+      const bool rising = behind_high > behind_low;
+      curve.low = rising ? behind_low : behind_high;
+      curve.high = rising ? behind_high : behind_low;
+      curve.ahead_at_low = rising ? ahead_low : ahead_high;
+      if (curve.high > curve.low && curve.p > 0) {
+        out.curves.push_back(curve);
+        return;
+      }
+    }
+  }
+  out.corners.push_back({std::max(behind_low, behind_high), std::max(ahead_low, ahead_high), index});
+}
+
+Reaches reaches_at(const std::vector<Support_cone>& cones, double alpha) {
+  Reaches out;
+  for (std::size_t k = 0; k < cones.size(); ++k) {
+    const Support_cone& cone = cones[k];
+    double low = std::remainder(cone.begin + alpha, two_pi);
+    double high = low + (cone.end - cone.begin);
+    for (double shift : {0.0, two_pi}) {
+      const double a = std::max(low, -half_pi + shift), b = std::min(high, half_pi + shift);
+      if (a < b) add_chords(cone, k, a - shift, b - shift, alpha, out);
+    }
+  }
+  return out;
+}
+
+// Keeps the smallest candidate. Candidates within rounding of the best (ties,
+// as on centrally symmetric parts, where falling forward and backward come
+// together) keep the first offered, so that the bounding feature does not
+// flicker between orientations.
+struct Best {
+  Safe_width result;
+  void offer(double width, Bound_kind kind, std::size_t behind, std::size_t ahead) {
+    if (width < result.width - 1e-9 * std::fabs(result.width)) result = {width, kind, behind, ahead};
+  }
+};
+
+}  // namespace
+
+Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
+  Reaches reaches = reaches_at(cones, alpha);
+  auto& corners = reaches.corners;
+  auto& curves = reaches.curves;
+
+  // Events: every rear reach at which a chord enters or a curve saturates.
+  std::vector<std::pair<double, std::size_t>> events{{0.0, none}};
+  for (const auto& c : corners) events.push_back({c.behind, c.cone});
+  for (const auto& c : curves) {
+    events.push_back({c.low, c.cone});
+    events.push_back({c.high, c.cone});
+  }
+  std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  events.erase(std::unique(events.begin(), events.end(),
+                           [](const auto& a, const auto& b) { return a.first == b.first; }),
+               events.end());
+
+  Best best;
+  // Beyond the longest rear reach nothing holds the part behind C.
+  best.result = {events.front().first, Bound_kind::fall_backward, events.front().second, none};
+  {
+    double front = 0;
+    std::size_t front_cone = none;
+    for (const auto& c : corners)
+      if (c.ahead > front) front = c.ahead, front_cone = c.cone;
+    for (const auto& c : curves)
+      if (c.ahead_at_low > front) front = c.ahead_at_low, front_cone = c.cone;
+    best.offer(front, Bound_kind::fall_forward, none, front_cone);
+  }
+
+  std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.behind > b.behind; });
+  std::vector<std::size_t> by_entry(curves.size()), by_saturation(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i) by_entry[i] = by_saturation[i] = i;
+  std::sort(by_entry.begin(), by_entry.end(), [&](std::size_t a, std::size_t b) { return curves[a].high > curves[b].high; });
+  std::sort(by_saturation.begin(), by_saturation.end(),
+            [&](std::size_t a, std::size_t b) { return curves[a].low > curves[b].low; });
+
+  double constant = 0;  // the largest front reach that no longer depends on x
+  std::size_t constant_cone = none;
+  std::vector<std::size_t> growing;
+  std::size_t next_corner = 0, next_entry = 0, next_saturation = 0;
+
+  // h(x) on the current interval, and which cone gives it.
+  auto front_reach = [&](double x) {
+    double value = constant;
+    std::size_t cone = constant_cone;
+    for (std::size_t g : growing) {
+      const double r = curves[g].ahead_at(x);
+      if (r > value) value = r, cone = curves[g].cone;
+    }
+    return std::make_pair(value, cone);
+  };
+  auto offer_at = [&](double x, std::size_t behind_cone) {
+    auto [front, ahead_cone] = front_reach(x);
+    // Where the cone that sets x also reaches (to rounding) as far ahead as
+    // the best, it is the bound: one cone's shortest chord, not a pair.
+    for (std::size_t g : growing)
+      if (curves[g].cone == behind_cone && curves[g].ahead_at(x) >= front * (1 - 1e-9)) ahead_cone = behind_cone;
+    // Just past x = 0 only chords that reach behind C count: where C lies
+    // outside the part, those may reach less far ahead than the part's front.
+    if (behind_cone == none) {
+      best.offer(x + front, Bound_kind::topple_between, none, ahead_cone);
+      return;
+    }
+    if (front <= 0) {
+      best.offer(x, Bound_kind::fall_backward, behind_cone, none);
+      return;
+    }
+    best.offer(x + front, behind_cone == ahead_cone ? Bound_kind::topple : Bound_kind::topple_between, behind_cone,
+               ahead_cone);
+  };
+
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) {
+    const double upper = events[i].first, lower = events[i + 1].first;
+    const double constant_before = constant;
+    for (; next_corner < corners.size() && corners[next_corner].behind >= upper; ++next_corner)
+      if (corners[next_corner].ahead > constant) constant = corners[next_corner].ahead, constant_cone = corners[next_corner].cone;
+    for (; next_saturation < by_saturation.size() && curves[by_saturation[next_saturation]].low >= upper;
+         ++next_saturation) {
+      Curve& c = curves[by_saturation[next_saturation]];
+      c.saturated = true;
+      if (c.ahead_at_low > constant) constant = c.ahead_at_low, constant_cone = c.cone;
+    }
+    // A curve never reaches farther ahead than at its low end: once the
+    // constant reaches that, the curve is dominated for good (and on parts
+    // with many cones most curves are, which keeps this sweep near-linear).
+    auto dominated = [&](std::size_t g) { return curves[g].saturated || curves[g].ahead_at_low <= constant; };
+    if (constant != constant_before || next_saturation > 0)
+      growing.erase(std::remove_if(growing.begin(), growing.end(), dominated), growing.end());
+    for (; next_entry < by_entry.size() && curves[by_entry[next_entry]].high >= upper; ++next_entry)
+      if (!dominated(by_entry[next_entry])) growing.push_back(by_entry[next_entry]);
+
+    // x + h(x) on (lower, upper]: its infimum is at an end, where one curve's
+    // horizontal length is least, or where h changes hands.
+    offer_at(upper, events[i].second);
+    offer_at(lower, events[i + 1].second);
+    auto inside = [&](double x) { return x > lower && x < upper; };
+    for (std::size_t a = 0; a < growing.size(); ++a) {
+      const Curve& c = curves[growing[a]];
+      const double least = (std::sqrt(-c.q) - c.q) / c.p;
+      if (inside(least)) offer_at(least, c.cone);
+      if (constant > 0 && c.p * constant > 1) {
+        const double meets_constant = constant * c.q / (1 - c.p * constant);
+        if (inside(meets_constant)) offer_at(meets_constant, c.cone);
+      }
+      for (std::size_t b = a + 1; b < growing.size(); ++b) {
+        const Curve& d = curves[growing[b]];
+        if (c.p == d.p) continue;
+        const double crossing = (d.q - c.q) / (c.p - d.p);
+        if (inside(crossing)) offer_at(crossing, c.cone);
+      }
+    }
+  }
+  if (best.result.width < 0) best.result.width = 0;
+  return best.result;
+}
+
+}  // namespace partfeed::trap_detail

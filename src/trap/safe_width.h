@@ -1,0 +1,41 @@
+#pragma once
+// The safe width at one orientation: the widest gap T(90 deg, g) that the
+// part, turned by alpha, crosses without falling or toppling under the seed's
+// support-segment rule (MODEL.md section 4), evaluated on the support cones.
+//
+// With the gap's rear edge x behind C, a placement is safe iff some support
+// segment reaches at least x behind C and at least g - x ahead of it. Write
+// L and R for those two reaches of a segment (measured along the track) and
+// h(x) = max { R : L >= x } (0 when no segment reaches x). Every placement is
+// safe iff g <= x + h(x) for all x in [0, g], so
+//     F_safe(alpha) = inf over x >= 0 of (x + h(x)).
+// On one cone both reaches move monotonically with the chord's direction; in
+// (1/L, 1/R) the cone is a straight segment, so R = x / (p x + q) along it,
+// and the infimum lies at a jump of h, at a crossing of two cones, or where
+// one cone's horizontal length is least: each is a closed-form candidate.
+
+#include <cstddef>
+#include <vector>
+
+#include "trap/support_cones.h"
+
+namespace partfeed::trap_detail {
+
+enum class Bound_kind {
+  fall_forward,    // C passes the gap's rear edge before the part reaches across: x = 0
+  fall_backward,   // nothing reaches far enough behind C: h = 0
+  topple,          // the shortest chord (along the track) of one support cone
+  topple_between,  // one cone's rear reach against another cone's front reach
+};
+
+struct Safe_width {
+  double width = 0;
+  Bound_kind kind = Bound_kind::fall_forward;
+  std::size_t behind_cone = 0;  // the cone whose rear reach sets x (fall_forward: unused)
+  std::size_t ahead_cone = 0;   // the cone whose front reach sets h(x) (fall_backward: unused)
+};
+
+// alpha in radians: the rotation from the part frame to the track frame.
+Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha);
+
+}  // namespace partfeed::trap_detail

@@ -1,0 +1,159 @@
+#pragma once
+// Independent brute-force checker for the safety of parts crossing guillotine
+// traps (MODEL.md section 4, seed 003). Written from MODEL.md and the seed only:
+// it does not use the fast algorithm (envelopes, support cones) of src/trap/,
+// nor CGAL or any exact kernel. Plain doubles.
+//
+// Frames (MODEL.md sections 1, 2, 4). An Outline is in the part frame: the
+// center of mass C at the origin. Orientation alpha turns the part frame into
+// the track frame counter-clockwise: world point = R(alpha) * p + position.
+// Parts travel toward +x; angles are counter-clockwise from +x.
+//
+// Gap trap T(90 deg, g): the track is missing between x = a and x = a + g. A
+// placement is described by t = C_x - a; C is over the gap for 0 < t < g (the
+// end placements t = 0 and t = g are tested as gap placements too; that
+// changes nothing, the safe sets are closed). The widest safe gap F(alpha) is
+// the largest g such that every placement with t in [0, g] is safe.
+//
+// Safety rules (Safety_rule):
+// - support_segment (the seed's): the placement is safe iff some support
+//   segment S(beta) -- the chord of the star hull through C in direction beta,
+//   between the farthest boundary points of P on the two rays from C (an end
+//   is C itself where its ray misses P) -- has one end point with x <= a and
+//   the other with x >= a + g.
+// - physical: safe iff C lies in the convex hull of
+//   (P n {x <= a}) u (P n {x >= a + g}); C on the hull boundary counts as safe.
+// Every support-safe placement is physically safe, so F_support <= F_physical.
+//
+// ---- How sweep_safe_width bounds F(alpha) --------------------------------------
+//
+// Both rules reduce to one formula. Let D be the set of pairs (t, s) such that
+// the placement with the near cut line t behind C and the far cut line s ahead
+// of C (s = g - t) is safe. D is a down-set (shrinking t or s only adds track
+// under the part), and
+//     F = inf over x > 0 of ( x + M(x) ),  M(x) = sup{ s : (t, s) in D, t >= x }
+// (M = 0 where that set is empty). Proof: g is safe iff every t in (0, g) has
+// (t, g - t) in D iff g <= t + M(t) for all t in (0, g); and t + M(t) >= t, so
+// a t with t + M(t) < g automatically lies in (0, g). For a finite set of pairs
+// (widest_gap_of_pairs) the infimum is taken just right of each distinct t
+// value: F = min( t_max, min_k ( t_(k-1) + max{s : t >= t_k} ) ), t_0 = 0.
+// A subset of D gives a lower bound, a set of pairs that dominates every point
+// of D (coordinate-wise) gives an upper bound.
+//
+// support_segment: a support segment in direction beta (cos beta >= 0) has
+// L = rho(beta + pi) cos beta (its end behind C, measured along x) and
+// R = rho(beta) cos beta (its end ahead), rho = distance from C to the farthest
+// boundary point on the ray (own ray casting against every edge). D is the
+// down-closure of these pairs. Directions sampled over the half turn
+// [-90 deg, 90 deg]: `directions` + 1 evenly spaced ones plus, for every vertex
+// v, the direction of v or of -v (whichever points forward), so that no
+// vertex direction lies strictly between two samples. Between two consecutive
+// samples both rays stay on the same edges (the crossing order along a ray can
+// only change at a vertex), so each end point moves monotonically along its
+// edge and L and R are monotone; at a sample the farthest point is the larger
+// of the two one-sided limits (the radial function is upper semicontinuous).
+//   lower = formula on the sampled pairs (each is a true support segment);
+//   upper = formula on the corners (max L, max R) of consecutive samples,
+//           which dominate every support segment between them.
+// physical: S(t) = sup{ s : (t, s) in D } is non-increasing. t is sampled at
+// `placements` + 1 evenly spaced values in [0, L_max] (L_max = extent of P
+// behind C) plus t = -x_v for every vertex behind C; at each, S(t) is bracketed
+// by bisection on s (to 1e-10 of the part's size), [s_lo, s_hi].
+//   lower = formula on the pairs (t_k, s_lo(t_k));
+//   upper = formula on the pairs (t_k, s_hi(t_(k-1))), since S(t) <= S(t_(k-1))
+//           on (t_(k-1), t_k] and nothing is safe for t > L_max.
+//
+// Guarantees: lower <= F(alpha) <= upper for the exact polygon, up to
+// floating-point rounding and the tolerances below (both negligible unless the
+// outline has features below about 1e-9 of its size); the bounds are widened
+// by 1e-12 of the part's size for that rounding. They are NOT approximate
+// because of sampling: sampling only makes them wider. Typical widths at the
+// default resolution: support rule a few 1e-3 of the part's size where F is
+// limited by a tilted support segment (the corners overshoot by one direction
+// step), 0 where F is the part's extent or set by a vertex direction; physical
+// rule about L_max / placements.
+// Tolerances: a ray meets an edge if the edge parameter is in
+// [-1e-12, 1 + 1e-12] (so rays through vertices catch them); evenly spaced
+// directions closer than 1e-9 rad to a vertex direction are dropped; C within
+// 1e-12 of the part's size from a hull point counts as inside.
+//
+// Cost per call, n vertices, D = directions, N = placements:
+//   support_segment: (D + n) sampled directions x 2 rays x n edges, i.e.
+//     O(n (D + n)), plus a sort of D + n samples;
+//   physical: (N + n) values of t x ~35 bisection steps x O(n).
+//
+// ---- sweep_passes_trap ------------------------------------------------------
+//
+// A direct test, without the guillotine principle: the cut lies between the
+// lines <p, m> = 0 and <p, m> = width, m = (sin phi, -cos phi) the unit normal
+// that increases along +x. The part rests against the outer wall (C_y = -min
+// y of the rotated outline; y does not matter for safety) and steps along +x
+// so that <C, m> runs over `placements` + 1 evenly spaced values from 0 to
+// width (both ends exactly: C on either cut line). Each placement is tested
+// directly in the track frame with the general normal m:
+// - support_segment: the support segments' end points are measured along m;
+//   directions sampled as above (evenly spaced plus vertex directions) and,
+//   where a pair of consecutive samples could hide an active segment (its
+//   corner is active), bisected until one is found or the interval is below
+//   1e-11 rad: exact per placement up to that resolution.
+// - physical: the clipped point sets on either side, C tested against their
+//   hull by the largest angular gap around C (no axis-aligned shortcut).
+// Placements between the steps are not tested: a failure confined to less
+// than width / placements of travel (perpendicular to the cut) is missed, so
+// near the threshold (within about width / placements) the answer can be
+// true although the exact one is false.
+
+#include <array>
+#include <vector>
+
+namespace partfeed::trap_check {
+
+// A part outline in the part frame: counter-clockwise simple polygon, the center of mass at the origin.
+// (Either orientation is accepted; at least three vertices, finite coordinates.)
+struct Outline {
+  std::vector<std::array<double, 2>> vertices;
+};
+
+enum class Safety_rule { support_segment, physical };
+
+// directions: evenly spaced support directions per half turn (vertex directions are added).
+// placements: evenly spaced placements across the cut (sweep_passes_trap) or values of t
+// behind C (sweep_safe_width, physical rule).
+struct Sweep_resolution {
+  int directions = 1440;
+  int placements = 400;
+};
+
+// Bounds on the widest gap (trap T(90 deg, g)) that the part, rotated by alpha (radians, counter-clockwise,
+// part frame -> track frame), crosses safely under `rule`: lower <= true value <= upper (see above).
+struct Width_bounds {
+  double lower;
+  double upper;
+};
+
+// Throws std::invalid_argument on a bad outline (fewer than 3 vertices, non-finite or all at the
+// origin) or resolution (directions < 4, placements < 2, or above 10^7).
+Width_bounds sweep_safe_width(const Outline&, double alpha_radians, Safety_rule, const Sweep_resolution& = {});
+
+// Direct test in the track frame of MODEL.md section 4 (no guillotine principle): the part rotated by alpha
+// travels along +x across the cut between two parallel lines at angle phi (radians, in (0, pi)) with the
+// travel direction, perpendicular distance `width` apart; returns true if every sampled placement along the
+// way is safe under `rule`. width = 0 is no cut (true). Throws std::invalid_argument for phi outside
+// (0, pi), a negative or non-finite width, or a bad outline or resolution.
+bool sweep_passes_trap(const Outline&, double alpha_radians, double phi_radians, double width, Safety_rule,
+                       const Sweep_resolution& = {});
+
+// ---- Helpers -----------------------------------------------------------------
+
+// The widest safe gap of the down-closure of a finite set of pairs (L, R), L, R >= 0 (negative values are
+// treated as 0): inf over x > 0 of ( x + max{R : L >= x} ), the max taken as 0 over an empty set.
+double widest_gap_of_pairs(std::vector<std::array<double, 2>> pairs);
+
+// An Outline from points in any frame: translated so that `center_of_mass` is the origin, consecutive
+// repeated points dropped, and made counter-clockwise.
+Outline make_outline(const std::vector<std::array<double, 2>>& points, std::array<double, 2> center_of_mass);
+
+// The area centroid of a simple polygon (shoelace formula), in the points' frame.
+std::array<double, 2> area_centroid(const std::vector<std::array<double, 2>>& points);
+
+}  // namespace partfeed::trap_check

@@ -1,0 +1,138 @@
+#include "trap/star_hull.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "core/exact_kernel.h"
+
+namespace partfeed::trap_detail {
+
+namespace {
+
+constexpr double two_pi = 6.283185307179586476925286766559;
+
+double angle_of(const exact::Vector& v) {
+  double a = std::atan2(CGAL::to_double(v.y()), CGAL::to_double(v.x()));
+  return a < 0 ? a + two_pi : a;
+}
+
+// The ray parameter at which the ray C + t d meets the line through a, b,
+// in units of |d| (exact; the ray is known to cross the edge).
+exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge, const exact::Vector& d) {
+  return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
+}
+
+}  // namespace
+
+Star_hull build_star_hull(const Part& part) {
+  const auto& vertices = part.vertices();
+  const std::size_t n = vertices.size();
+  const exact::Point c = exact::to_point(part.center_of_mass());
+  std::vector<exact::Vector> from_c;
+  from_c.reserve(n);
+  for (const auto& v : vertices) from_c.push_back(exact::to_point(v) - c);
+
+  // Event directions: the distinct directions of the vertices from C, in
+  // counter-clockwise order from +x. The farthest edge can only change there.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < n; ++i)
+    if (from_c[i] != CGAL::NULL_VECTOR) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return exact::Kernel_direction(from_c[a]) < exact::Kernel_direction(from_c[b]);
+  });
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> event_of(n, none);
+  std::vector<exact::Vector> event_vector;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    if (event_vector.empty() || exact::Kernel_direction(event_vector.back()) != exact::Kernel_direction(from_c[i]))
+      event_vector.push_back(from_c[i]);
+    event_of[i] = event_vector.size() - 1;
+  }
+  const std::size_t events = event_vector.size();
+  // C lies strictly inside the hull, so the hull's vertex directions (among
+  // these) leave no gap of 180 degrees or more: every interval between
+  // consecutive events is narrower than a half turn, and the sum of its end
+  // vectors points strictly inside it.
+  if (events < 3) throw std::logic_error("star hull: fewer than three vertex directions around the center of mass");
+  std::vector<exact::Vector> inside(events);
+  for (std::size_t k = 0; k < events; ++k) {
+    const exact::Vector& a = event_vector[k];
+    const exact::Vector& b = event_vector[(k + 1) % events];
+    if (!CGAL::is_positive(CGAL::determinant(a, b)))
+      throw std::logic_error("star hull: a gap of half a turn between vertex directions");
+    inside[k] = a + b;
+  }
+
+  // For every interval, the edge whose crossing is farthest from C. An edge
+  // seen from C sweeps the intervals between its end points' directions;
+  // edges on a line through C sweep none (their points are reached as limits
+  // of their neighbours).
+  std::vector<std::size_t> farthest(events, none);
+  std::vector<exact::FT> farthest_parameter(events);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const exact::Vector edge = from_c[j] - from_c[i];
+    const auto turn = CGAL::orientation(from_c[i], from_c[j]);
+    if (turn == CGAL::COLLINEAR) continue;
+    std::size_t first = turn == CGAL::LEFT_TURN ? event_of[i] : event_of[j];
+    const std::size_t last = turn == CGAL::LEFT_TURN ? event_of[j] : event_of[i];
+    for (std::size_t k = first; k != last; k = (k + 1) % events) {
+      const exact::FT t = ray_parameter(from_c[i], edge, inside[k]);
+      if (farthest[k] == none || t > farthest_parameter[k]) {
+        farthest[k] = i;
+        farthest_parameter[k] = t;
+      }
+    }
+  }
+
+  // Numeric pieces, merged where the same edge continues.
+  std::vector<double> event_angle(events);
+  for (std::size_t k = 0; k < events; ++k) event_angle[k] = angle_of(event_vector[k]);
+  Star_hull hull;
+  for (std::size_t k = 0; k < events; ++k) {
+    double begin = event_angle[k];
+    double end = k + 1 < events ? event_angle[k + 1] : event_angle[0] + two_pi;
+    end = std::max(end, begin);
+    if (!hull.pieces.empty() && hull.pieces.back().edge == farthest[k] && farthest[k] != none) {
+      hull.pieces.back().end = end;
+      continue;
+    }
+    Radial_piece piece;
+    piece.begin = begin;
+    piece.end = end;
+    piece.edge = farthest[k];
+    if (piece.edge != none) {
+      const std::size_t i = piece.edge;
+      const exact::Vector edge = from_c[(i + 1) % n] - from_c[i];
+      const double ex = CGAL::to_double(edge.x()), ey = CGAL::to_double(edge.y());
+      const double length = std::hypot(ex, ey);
+      double nx = ey / length, ny = -ex / length;
+      double distance = nx * CGAL::to_double(from_c[i].x()) + ny * CGAL::to_double(from_c[i].y());
+      if (distance < 0) {
+        nx = -nx;
+        ny = -ny;
+        distance = -distance;
+      }
+      piece.normal = std::atan2(ny, nx);
+      piece.distance = distance;
+    }
+    hull.pieces.push_back(piece);
+  }
+  if (hull.pieces.size() > 1 && hull.pieces.front().edge == hull.pieces.back().edge &&
+      hull.pieces.front().edge != none) {
+    hull.pieces.front().begin = hull.pieces.back().begin - two_pi;
+    hull.pieces.pop_back();
+  }
+
+  return hull;
+}
+
+double radial_distance(const Radial_piece& piece, double theta) {
+  if (piece.edge == no_edge) return 0;
+  return piece.distance / std::cos(theta - piece.normal);
+}
+
+}  // namespace partfeed::trap_detail

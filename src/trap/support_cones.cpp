@@ -1,0 +1,56 @@
+#include "trap/support_cones.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace partfeed::trap_detail {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846264338327950;
+constexpr double two_pi = 2 * pi;
+
+// Index of the piece whose interval contains theta (pieces cover one turn
+// from `origin`).
+std::size_t piece_at(const std::vector<Radial_piece>& pieces, double origin, double theta) {
+  double t = std::fmod(theta - origin, two_pi);
+  if (t < 0) t += two_pi;
+  t += origin;
+  auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
+                             [](double value, const Radial_piece& p) { return value < p.begin; });
+  return it == pieces.begin() ? pieces.size() - 1 : static_cast<std::size_t>(it - pieces.begin() - 1);
+}
+
+}  // namespace
+
+std::vector<Support_cone> support_cones(const Star_hull& hull) {
+  const auto& pieces = hull.pieces;
+  const double origin = pieces.front().begin;
+  std::vector<double> breaks;
+  breaks.reserve(2 * pieces.size() + 1);
+  for (const auto& p : pieces) {
+    breaks.push_back(p.begin);
+    double opposite = std::fmod(p.begin + pi - origin, two_pi);
+    if (opposite < 0) opposite += two_pi;
+    breaks.push_back(origin + opposite);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  breaks.push_back(origin + two_pi);
+
+  std::vector<Support_cone> cones;
+  cones.reserve(breaks.size());
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    if (!(breaks[k + 1] > breaks[k])) continue;
+    const double middle = 0.5 * (breaks[k] + breaks[k + 1]);
+    Support_cone cone;
+    cone.begin = breaks[k];
+    cone.end = breaks[k + 1];
+    cone.ahead = pieces[piece_at(pieces, origin, middle)];
+    cone.behind = pieces[piece_at(pieces, origin, middle + pi)];
+    cones.push_back(cone);
+  }
+  return cones;
+}
+
+}  // namespace partfeed::trap_detail

@@ -1,0 +1,68 @@
+// The independent check of a guillotine trap: the brute-force sweep of
+// trap/safety_sweep.h, run in the track frame on the outline itself (no star
+// hull, no support cones, no guillotine principle).
+
+#include <cmath>
+
+#include "partfeed/guillotine_trap.h"
+#include "trap/safety_sweep.h"
+
+namespace partfeed {
+
+namespace {
+
+constexpr double degree = 3.14159265358979323846264338327950 / 180;
+
+trap_check::Outline outline_of(const Part& part) {
+  trap_check::Outline outline;
+  const Rational_point& c = part.center_of_mass();
+  for (const auto& v : part.vertices()) {
+    const Rational dx = v.x - c.x, dy = v.y - c.y;
+    outline.vertices.push_back({dx.get_d(), dy.get_d()});
+  }
+  return outline;
+}
+
+}  // namespace
+
+bool Trap_check::feeds(int preferred) const {
+  bool fed = false;
+  for (const auto& o : orientations) {
+    if (o.index == preferred)
+      fed = o.passes;
+    else if (o.passes)
+      return false;
+  }
+  return fed;
+}
+
+Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width) {
+  using trap_check::Safety_rule;
+  const trap_check::Outline outline = outline_of(part);
+  // The pass/fail sweep bisects between its direction samples, so each
+  // placement's verdict is exact whatever their number; fewer directions only
+  // widen the reported width bounds. Vertex directions are always sampled.
+  trap_check::Sweep_resolution resolution;
+  resolution.directions = 360;
+  Trap_check check;
+  for (const auto& s : push.stable_orientations()) {
+    Trap_orientation o;
+    o.index = s.index;
+    o.contact_normal_degrees = s.contact_normal.degrees();
+    o.alpha_degrees = std::fmod(270.0 - o.contact_normal_degrees + 360.0, 360.0);
+    o.probability = s.probability;
+    const double alpha = o.alpha_degrees * degree, phi = phi_degrees * degree;
+    o.passes = trap_check::sweep_passes_trap(outline, alpha, phi, width, Safety_rule::support_segment, resolution);
+    o.physically_carried =
+        trap_check::sweep_passes_trap(outline, alpha, phi, width, Safety_rule::physical, resolution);
+    const trap_check::Width_bounds bounds =
+        trap_check::sweep_safe_width(outline, alpha + (90 - phi_degrees) * degree, Safety_rule::support_segment, resolution);
+    o.sweep_width_lower = bounds.lower;
+    o.sweep_width_upper = bounds.upper;
+    o.safe_width = bounds.lower;
+    check.orientations.push_back(o);
+  }
+  return check;
+}
+
+}  // namespace partfeed

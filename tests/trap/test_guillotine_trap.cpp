@@ -1,0 +1,149 @@
+// Guillotine trap designs on the example parts: infeasibility reasons,
+// verified designs, options, and the check on traps made wrong on purpose.
+
+#include <catch2/catch.hpp>
+
+#include "partfeed/errors.h"
+#include "partfeed/guillotine_trap.h"
+#include "partfeed/part_reader.h"
+
+using namespace partfeed;
+
+namespace {
+
+struct Example {
+  Part part;
+  Push_function push;
+  Safe_function safe;
+  explicit Example(const char* name)
+      : part(load_part(std::string(PARTFEED_DATA_DIR) + "/parts/" + name)), push(part), safe(part) {}
+  Trap_design design(Trap_options options = {}) const { return design_guillotine_trap(part, push, safe, options); }
+};
+
+}  // namespace
+
+TEST_CASE("parallel stable edges cannot be told apart by a guillotine trap", "[trap][design]") {
+  const Example rectangle("rectangle_2x1.json");
+  for (int j = 1; j <= 4; ++j) {
+    Trap_options options;
+    options.orientation = j;
+    const Trap_design d = rectangle.design(options);
+    CHECK(d.status == Trap_status::no_trap);
+    CHECK(d.reason == No_trap_reason::parallel_stable_edges);
+    CHECK(d.parallel_to == (j + 1) % 4 + 1);
+    CHECK(d.message.find("parallel") != std::string::npos);
+  }
+  const Trap_design any = rectangle.design();
+  CHECK(any.status == Trap_status::no_trap);
+  CHECK(any.message.find("no stable orientation can be fed") != std::string::npos);
+}
+
+TEST_CASE("a part with one stable orientation needs no trap", "[trap][design]") {
+  const Example single("single_stable.json");
+  const Trap_design d = single.design();
+  CHECK(d.status == Trap_status::no_trap);
+  CHECK(d.reason == No_trap_reason::single_orientation);
+}
+
+TEST_CASE("seed 000's example part: a verified trap for its most probable feedable orientation", "[trap][design]") {
+  const Example seed("seed000_example.json");
+  const Trap_design d = seed.design();
+  REQUIRE(d.status == Trap_status::designed);
+  CHECK(d.verified);
+  CHECK(d.orientations.size() == 4);
+  const Guillotine_trap& trap = d.trap;
+  CHECK(trap.phi_degrees > 0);
+  CHECK(trap.phi_degrees < 180);
+  CHECK(trap.width_tolerance() > 0);
+  CHECK(trap.phi_tolerance_degrees() > 0);
+  CHECK(trap.opening_length() >= trap.width);
+  for (const auto& o : d.orientations) {
+    INFO("orientation " << o.index);
+    CHECK(o.passes == (o.index == d.preferred));
+    CHECK(o.safe_width == Approx(seed.safe(o.alpha_degrees + 90 - trap.phi_degrees)));
+    // The sweep's bounds bracket the safe width.
+    CHECK(o.sweep_width_lower <= o.safe_width + 1e-6);
+    CHECK(o.sweep_width_upper >= o.safe_width - 1e-6);
+  }
+  // No orientation that can be fed is more probable than the one chosen.
+  for (const auto& o : d.orientations) {
+    if (o.probability <= d.orientations[static_cast<std::size_t>(d.preferred - 1)].probability) continue;
+    Trap_options options;
+    options.orientation = o.index;
+    CHECK(seed.design(options).status == Trap_status::no_trap);
+  }
+}
+
+TEST_CASE("every orientation of the triangle and the fork either gets a verified trap or a reason",
+          "[trap][design]") {
+  for (const char* name : {"triangle.json", "fork.json", "seed000_example.json", "l_shape.json", "crescent.json"}) {
+    const Example e(name);
+    for (const auto& s : e.push.stable_orientations()) {
+      Trap_options options;
+      options.orientation = s.index;
+      const Trap_design d = e.design(options);
+      INFO(name << " orientation " << s.index << ": " << d.message);
+      CHECK(d.preferred == s.index);
+      if (d.status == Trap_status::designed) {
+        CHECK(d.verified);
+        CHECK(check_guillotine_trap(e.part, e.push, d.trap.phi_degrees, d.trap.width).feeds(s.index));
+      } else {
+        CHECK(d.reason != No_trap_reason::none);
+        CHECK(!d.message.empty());
+      }
+    }
+  }
+}
+
+TEST_CASE("the minimum trap angle and gap mode restrict phi", "[trap][design]") {
+  const Example triangle("triangle.json");
+  Trap_options gap;
+  gap.gap_only = true;
+  for (const auto& s : triangle.push.stable_orientations()) {
+    gap.orientation = s.index;
+    const Trap_design d = triangle.design(gap);
+    if (d.status == Trap_status::designed) {
+      CHECK(d.trap.phi_degrees == 90);
+      CHECK(d.trap.phi_min_degrees == 90);
+      CHECK(d.trap.phi_max_degrees == 90);
+    }
+  }
+  Trap_options steep;
+  steep.min_trap_angle_degrees = 60;
+  for (const auto& s : triangle.push.stable_orientations()) {
+    steep.orientation = s.index;
+    const Trap_design d = triangle.design(steep);
+    if (d.status != Trap_status::designed) continue;
+    CHECK(d.trap.phi_degrees >= 60);
+    CHECK(d.trap.phi_degrees <= 120);
+    CHECK(d.trap.phi_min_degrees >= 60 - 1e-9);
+    CHECK(d.trap.phi_max_degrees <= 120 + 1e-9);
+  }
+}
+
+TEST_CASE("trap options out of range are rejected naming the option", "[trap][design]") {
+  const Example triangle("triangle.json");
+  Trap_options options;
+  options.orientation = 4;
+  CHECK_THROWS_AS(triangle.design(options), Invalid_option);
+  CHECK_THROWS_WITH(triangle.design(options), Catch::Matchers::Contains("numbered 1 to 3"));
+  options.orientation = -1;
+  CHECK_THROWS_AS(triangle.design(options), Invalid_option);
+  options.orientation = 0;
+  options.min_trap_angle_degrees = 90;
+  CHECK_THROWS_WITH(triangle.design(options), Catch::Matchers::Contains("minimum trap angle"));
+  options.min_trap_angle_degrees = std::nan("");
+  CHECK_THROWS_AS(triangle.design(options), Invalid_option);
+}
+
+TEST_CASE("the trap check rejects a trap wider than the preferred orientation's safe width", "[trap][checker]") {
+  const Example seed("seed000_example.json");
+  const Trap_design d = seed.design();
+  REQUIRE(d.status == Trap_status::designed);
+  CHECK(check_guillotine_trap(seed.part, seed.push, d.trap.phi_degrees, d.trap.width).feeds(d.preferred));
+  CHECK_FALSE(
+      check_guillotine_trap(seed.part, seed.push, d.trap.phi_degrees, d.trap.width_max * 1.01).feeds(d.preferred));
+  // Narrower than the strongest other orientation's safe width: it passes too.
+  CHECK_FALSE(
+      check_guillotine_trap(seed.part, seed.push, d.trap.phi_degrees, d.trap.width_min * 0.99).feeds(d.preferred));
+}

@@ -1,0 +1,124 @@
+// F_safe on parts whose safe widths follow by hand.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "partfeed/part.h"
+#include "partfeed/part_reader.h"
+#include "partfeed/safe_function.h"
+
+using namespace partfeed;
+
+namespace {
+
+constexpr double degree = 3.14159265358979323846 / 180;
+
+Part data_part(const char* name) { return load_part(std::string(PARTFEED_DATA_DIR) + "/parts/" + name); }
+
+Part polygon(std::vector<Rational_point> outline, std::optional<Rational_point> com = std::nullopt) {
+  return Part(std::move(outline), com);
+}
+
+// Half the extent along the track of the part turned by alpha: for a part
+// symmetric about C every support segment reaches as far behind C as ahead,
+// so the part crosses any gap up to that and falls beyond it.
+double half_extent(const Part& part, double alpha_degrees) {
+  double low = INFINITY, high = -INFINITY;
+  const double c = std::cos(alpha_degrees * degree), s = std::sin(alpha_degrees * degree);
+  for (const auto& v : part.vertices()) {
+    const double x = Rational(v.x - part.center_of_mass().x).get_d();
+    const double y = Rational(v.y - part.center_of_mass().y).get_d();
+    low = std::min(low, c * x - s * y);
+    high = std::max(high, c * x - s * y);
+  }
+  return 0.5 * (high - low);
+}
+
+}  // namespace
+
+TEST_CASE("a part symmetric about its center of mass crosses gaps up to half its extent", "[trap][safe]") {
+  for (const char* name : {"rectangle_2x1.json", "square.json", "hexagon.json"}) {
+    const Part part = data_part(name);
+    const Safe_function safe(part);
+    for (double alpha = 0; alpha < 360; alpha += 7.5) {
+      INFO(name << " at alpha " << alpha);
+      CHECK(safe(alpha) == Approx(half_extent(part, alpha)).epsilon(1e-9));
+    }
+  }
+  const Safe_function rectangle(data_part("rectangle_2x1.json"));
+  CHECK(rectangle(0) == Approx(1.0));
+  CHECK(rectangle(90) == Approx(0.5));
+  CHECK(rectangle(45) == Approx(1.5 / std::sqrt(2.0)));
+}
+
+TEST_CASE("a rectangle with its center of mass off-center falls backward at the rear distance", "[trap][safe]") {
+  // 4 x 1, C one unit from the rear end: every support segment reaches at
+  // most 1 behind C, and the horizontal one reaches 3 ahead.
+  const Part part = polygon({{0, 0}, {4, 0}, {4, 1}, {0, 1}}, Rational_point{1, Rational(1, 2)});
+  const Safe_function safe(part);
+  const Safe_value at_zero = safe.at(0);
+  CHECK(at_zero.width == Approx(1.0));
+  CHECK(at_zero.bound.kind == Safe_bound_kind::fall_backward);
+  // Turned half a turn, the short end leads: it falls forward at 1.
+  const Safe_value at_half_turn = safe.at(180);
+  CHECK(at_half_turn.width == Approx(1.0));
+  CHECK(at_half_turn.bound.kind == Safe_bound_kind::fall_forward);
+}
+
+TEST_CASE("a triangle with a high center of mass topples before it falls", "[trap][safe]") {
+  // Apex up, C = (0, 6): the chord through C with slope m between the two
+  // sides spans 4 / (1 + m) + 4 / (1 - m) = 8 / (1 - m^2) along the track,
+  // least (8) when horizontal, while the part reaches 10 to either side.
+  const Part part = polygon({{-10, 0}, {10, 0}, {0, 10}}, Rational_point{0, 6});
+  const Safe_function safe(part);
+  const Safe_value v = safe.at(0);
+  CHECK(v.width == Approx(8.0).epsilon(1e-12));
+  CHECK(v.bound.kind == Safe_bound_kind::topple);
+  CHECK(safe.describe(v.bound).find("shortest chord") != std::string::npos);
+  // Upside down (apex toward -y) the same chords are there: still 8.
+  CHECK(safe(180) == Approx(8.0).epsilon(1e-12));
+}
+
+TEST_CASE("F_safe has period 180 degrees", "[trap][safe]") {
+  for (const char* name : {"seed000_example.json", "fork.json", "crescent.json", "l_shape.json", "triangle.json"}) {
+    const Safe_function safe(data_part(name));
+    for (double alpha = 0; alpha < 180; alpha += 3.7) {
+      INFO(name << " at alpha " << alpha);
+      CHECK(safe(alpha + 180) == Approx(safe(alpha)).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their middles", "[trap][safe]") {
+  for (const char* name : {"seed000_example.json", "fork.json", "triangle.json", "crescent.json"}) {
+    const Safe_function safe(data_part(name));
+    const auto& pieces = safe.pieces();
+    REQUIRE(!pieces.empty());
+    CHECK(pieces.front().begin_degrees == 0);
+    CHECK(pieces.back().end_degrees == 180);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      INFO(name << " piece " << i);
+      if (i > 0) CHECK(pieces[i].begin_degrees == pieces[i - 1].end_degrees);
+      CHECK(pieces[i].end_degrees >= pieces[i].begin_degrees);
+      if (pieces[i].end_degrees - pieces[i].begin_degrees > 1e-5) {
+        const Safe_value middle = safe.at(0.5 * (pieces[i].begin_degrees + pieces[i].end_degrees));
+        CHECK(middle.bound.kind == pieces[i].bound.kind);
+      }
+    }
+    CHECK(safe.samples().size() == Safe_function::sample_count);
+    CHECK(safe.samples()[100] == Approx(safe(100 * Safe_function::sample_step_degrees())));
+  }
+}
+
+TEST_CASE("the star hull of a part with its center of mass outside the part", "[trap][safe]") {
+  // The crescent's centroid lies in its notch: rays from C into the notch's
+  // opening meet no boundary, and the star hull reaches C itself there.
+  const Part part = data_part("crescent.json");
+  const Safe_function safe(part);
+  bool reaches_center = false;
+  for (const auto& corner : safe.star_hull_outline())
+    if (std::hypot(corner[0], corner[1]) < 1e-9) reaches_center = true;
+  CHECK(reaches_center);
+  for (double alpha = 0; alpha < 180; alpha += 5) CHECK(safe(alpha) > 0);
+}

@@ -1,0 +1,92 @@
+// F_safe from the support cones against the independent brute-force sweep
+// (src/trap/safety_sweep.cpp) on seeded random parts: convex, star-shaped
+// about a point and combs with deep notches, with centroids and with random
+// centers of mass (sometimes outside the part itself).
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "partfeed/safe_function.h"
+#include "trap/trap_test_parts.h"
+
+using namespace partfeed;
+using namespace partfeed::test;
+
+namespace {
+
+constexpr std::uint64_t seed = 20261213;
+constexpr double degree = 3.14159265358979323846 / 180;
+
+}  // namespace
+
+TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][property]") {
+  // 240 parts, 10 orientations each; the bounds are rigorous (sampling only
+  // widens them), so the only slack is rounding: 1e-9 of the part's size.
+  for (std::size_t i = 0; i < 240; ++i) {
+    const Trap_test_part t = trap_test_part(seed, i);
+    const Safe_function safe(t.part);
+    const trap_check::Outline outline = sweep_outline(t.part);
+    const double slack = 1e-9 * t.part.diameter();
+    Rng rng(seed + i);
+    for (int k = 0; k < 10; ++k) {
+      const double alpha = 360 * uniform_unit(rng);
+      const double width = safe(alpha);
+      const trap_check::Width_bounds bounds =
+          trap_check::sweep_safe_width(outline, alpha * degree, trap_check::Safety_rule::support_segment);
+      INFO(t.description << " at alpha " << alpha << ": F_safe " << width << ", sweep [" << bounds.lower << ", "
+                         << bounds.upper << "]");
+      CHECK(width >= bounds.lower - slack);
+      CHECK(width <= bounds.upper + slack);
+    }
+  }
+}
+
+TEST_CASE("F_safe has period 180 degrees on random parts", "[trap][property]") {
+  for (std::size_t i = 0; i < 120; ++i) {
+    const Trap_test_part t = trap_test_part(seed + 1, i);
+    const Safe_function safe(t.part);
+    Rng rng(seed + 1000 + i);
+    for (int k = 0; k < 10; ++k) {
+      const double alpha = 180 * uniform_unit(rng);
+      INFO(t.description << " at alpha " << alpha);
+      CHECK(safe(alpha + 180) == Approx(safe(alpha)).epsilon(1e-9).margin(1e-9 * t.part.diameter()));
+    }
+  }
+}
+
+TEST_CASE("for convex parts the support-segment and physical rules agree", "[trap][property]") {
+  // The seed's rule equals the physical one on convex parts (MODEL.md
+  // section 4): the sweep's bounds under the two rules must overlap.
+  std::size_t convex_parts = 0;
+  for (std::size_t i = 0; convex_parts < 40; ++i) {
+    const Trap_test_part t = trap_test_part(seed + 2, i);
+    if (t.family != Trap_part_family::convex) continue;
+    ++convex_parts;
+    const trap_check::Outline outline = sweep_outline(t.part);
+    const Safe_function safe(t.part);
+    const double slack = 1e-6 * t.part.diameter();
+    Rng rng(seed + 2000 + i);
+    for (int k = 0; k < 4; ++k) {
+      const double alpha = 180 * uniform_unit(rng);
+      const auto physical = trap_check::sweep_safe_width(outline, alpha * degree, trap_check::Safety_rule::physical);
+      INFO(t.description << " at alpha " << alpha << ": F_safe " << safe(alpha) << ", physical [" << physical.lower
+                         << ", " << physical.upper << "]");
+      CHECK(safe(alpha) >= physical.lower - slack);
+      CHECK(safe(alpha) <= physical.upper + slack);
+    }
+  }
+}
+
+TEST_CASE("on non-convex parts the physical rule never allows less than the seed's", "[trap][property]") {
+  for (std::size_t i = 0; i < 60; ++i) {
+    const Trap_test_part t = trap_test_part(seed + 3, i);
+    if (t.family == Trap_part_family::convex) continue;
+    const trap_check::Outline outline = sweep_outline(t.part);
+    const Safe_function safe(t.part);
+    const double alpha = 7.0 * static_cast<double>(i);
+    const auto physical = trap_check::sweep_safe_width(outline, alpha * degree, trap_check::Safety_rule::physical);
+    INFO(t.description << " at alpha " << alpha);
+    CHECK(physical.upper >= safe(alpha) - 1e-6 * t.part.diameter());
+  }
+}

@@ -9,7 +9,12 @@
 // Push_function, 1-based) rests on the wall: the part frame is turned by
 // alpha_j = 270 deg - (contact normal of j). Widths are in input units.
 //
-// The design is chosen on F_safe (Safe_function); before it is returned an
+// The design is chosen on F_safe (Safe_function): every allowed cut angle is
+// searched for the one at which the preferred orientation's safe width leads
+// every other's by most; phi is then set at the middle of the range of
+// angles over which that trap feeds, and the width at the middle of its
+// range (above the strongest other orientation's safe width, up to the
+// preferred one's). Before it is returned an
 // independent brute-force sweep in the track frame (no guillotine principle,
 // no cones) confirms that the preferred orientation passes and every other
 // falls, and checks every orientation under the physical rule too.
@@ -24,6 +29,8 @@
 
 namespace partfeed {
 
+constexpr double default_min_trap_angle_degrees = 10;
+
 struct Trap_options {
   // The stable orientation to feed (1-based); 0: the most probable one that
   // some trap can feed.
@@ -31,8 +38,10 @@ struct Trap_options {
   // phi = 90 deg only (the gap trap of Berretty et al.).
   bool gap_only = false;
   // phi within [min_trap_angle_degrees, 180 - min_trap_angle_degrees];
-  // 0 <= value < 90 (0: the open interval (0, 180)).
-  double min_trap_angle_degrees = 0;
+  // 0 <= value < 90 (0: the open interval (0, 180)). The default keeps the
+  // cut from running along the track: at 10 degrees its opening along the
+  // track is already 5.8 times its width, and it grows without bound.
+  double min_trap_angle_degrees = default_min_trap_angle_degrees;
 };
 
 // Throws Invalid_option naming the option for out-of-range values, and for

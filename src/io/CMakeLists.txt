@@ -7,6 +7,8 @@ add_library(partfeed_io
   fence_report.cpp
   svg_writer.cpp
   fence_drawing.cpp
+  trap_report.cpp
+  trap_drawing.cpp
 )
 add_library(partfeed::io ALIAS partfeed_io)
 set_target_properties(partfeed_io PROPERTIES EXPORT_NAME io OUTPUT_NAME partfeed_io)
@@ -14,7 +16,7 @@ target_include_directories(partfeed_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(partfeed_io PUBLIC partfeed_core partfeed_fence PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:partfeed_warnings>)
+target_link_libraries(partfeed_io PUBLIC partfeed_core partfeed_fence partfeed_trap PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:partfeed_warnings>)
 
 if(PARTFEED_INSTALL)
   install(TARGETS partfeed_io EXPORT partfeedTargets)

@@ -41,22 +41,26 @@ struct Reaches {
   std::vector<Curve> curves;
 };
 
-double reach(const Radial_piece& piece, double beta, double gamma) {
-  return radial_distance(piece, beta) * std::cos(gamma);
-}
-
-// The chords of `cone` whose front end points along the track within
-// (low, high) of +x, turned by alpha.
-void add_chords(const Support_cone& cone, std::size_t index, double low, double high, double alpha, Reaches& out) {
-  const double ahead_low = reach(cone.ahead, low - alpha, low);
-  const double ahead_high = reach(cone.ahead, high - alpha, high);
-  const double behind_low = reach(cone.behind, low - alpha + pi, low);
-  const double behind_high = reach(cone.behind, high - alpha + pi, high);
+// The chords of `cone` turned by the rotation (cos alpha, sin alpha) whose
+// front end points along +x: the cone's directions are narrower than a half
+// turn, so it meets the half-turn window (-90, 90) degrees in one interval,
+// clipped where it enters or leaves (there both reaches are 0).
+void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, double sin_alpha, Reaches& out) {
+  const double begin_x = cos_alpha * cone.begin_direction.x - sin_alpha * cone.begin_direction.y;
+  const double end_x = cos_alpha * cone.end_direction.x - sin_alpha * cone.end_direction.y;
+  if (!(begin_x > 0) && !(end_x > 0)) return;
+  const double ahead_low = begin_x > 0 ? cone.ahead_at_begin * begin_x : 0;
+  const double ahead_high = end_x > 0 ? cone.ahead_at_end * end_x : 0;
+  const double behind_low = begin_x > 0 ? cone.behind_at_begin * begin_x : 0;
+  const double behind_high = end_x > 0 ? cone.behind_at_end * end_x : 0;
   if (cone.ahead.edge != no_edge && cone.behind.edge != no_edge) {
-    // With t = tan(gamma): R = d1 / (A1 + B1 t) and L = d2 / (A2 + B2 t).
-    const double n1 = cone.ahead.normal + alpha, n2 = cone.behind.normal + alpha;
-    const double a1 = std::cos(n1), b1 = std::sin(n1), d1 = cone.ahead.distance;
-    const double a2 = -std::cos(n2), b2 = -std::sin(n2), d2 = cone.behind.distance;
+    // With t = tan(gamma): R = d1 / (A1 + B1 t) and L = d2 / (A2 + B2 t),
+    // (A, B) the edges' normals turned by alpha.
+    const Support_cone::Unit& n1 = cone.ahead_normal;
+    const Support_cone::Unit& n2 = cone.behind_normal;
+    const double a1 = cos_alpha * n1.x - sin_alpha * n1.y, b1 = sin_alpha * n1.x + cos_alpha * n1.y;
+    const double a2 = -(cos_alpha * n2.x - sin_alpha * n2.y), b2 = -(sin_alpha * n2.x + cos_alpha * n2.y);
+    const double d1 = cone.ahead.distance, d2 = cone.behind.distance;
     if (b1 * b2 < 0 && std::fabs(b1) > flat_slope && std::fabs(b2) > flat_slope) {
       Curve curve;
       curve.q = b1 * d2 / (b2 * d1);
@@ -77,15 +81,9 @@ void add_chords(const Support_cone& cone, std::size_t index, double low, double 
 
 Reaches reaches_at(const std::vector<Support_cone>& cones, double alpha) {
   Reaches out;
-  for (std::size_t k = 0; k < cones.size(); ++k) {
-    const Support_cone& cone = cones[k];
-    double low = std::remainder(cone.begin + alpha, two_pi);
-    double high = low + (cone.end - cone.begin);
-    for (double shift : {0.0, two_pi}) {
-      const double a = std::max(low, -half_pi + shift), b = std::min(high, half_pi + shift);
-      if (a < b) add_chords(cone, k, a - shift, b - shift, alpha, out);
-    }
-  }
+  out.corners.reserve(cones.size() / 2 + 1);
+  const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
+  for (std::size_t k = 0; k < cones.size(); ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
   return out;
 }
 

@@ -48,6 +48,14 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     cone.end = breaks[k + 1];
     cone.ahead = pieces[piece_at(pieces, origin, middle)];
     cone.behind = pieces[piece_at(pieces, origin, middle + pi)];
+    cone.begin_direction = {std::cos(cone.begin), std::sin(cone.begin)};
+    cone.end_direction = {std::cos(cone.end), std::sin(cone.end)};
+    cone.ahead_normal = {std::cos(cone.ahead.normal), std::sin(cone.ahead.normal)};
+    cone.behind_normal = {std::cos(cone.behind.normal), std::sin(cone.behind.normal)};
+    cone.ahead_at_begin = radial_distance(cone.ahead, cone.begin);
+    cone.ahead_at_end = radial_distance(cone.ahead, cone.end);
+    cone.behind_at_begin = radial_distance(cone.behind, cone.begin + pi);
+    cone.behind_at_end = radial_distance(cone.behind, cone.end + pi);
     cones.push_back(cone);
   }
   return cones;

@@ -18,6 +18,16 @@ struct Support_cone {
   double end = 0;
   Radial_piece ahead;
   Radial_piece behind;
+
+  // Precomputed for evaluation without trigonometry: an orientation only
+  // rotates these unit vectors.
+  struct Unit {
+    double x = 1, y = 0;
+  };
+  Unit begin_direction, end_direction;   // u(begin), u(end)
+  Unit ahead_normal, behind_normal;      // u(normal) of the two edges' lines
+  double ahead_at_begin = 0, ahead_at_end = 0;    // distance from C to the star hull at begin, end
+  double behind_at_begin = 0, behind_at_end = 0;  // the same at begin + pi, end + pi
 };
 
 // Cones covering one full turn of beta, counter-clockwise from the first

@@ -41,8 +41,11 @@ struct Shift_values {
 
 class Shift_search {
  public:
-  Shift_search(const Safe_function& safe, std::vector<double> alphas, std::size_t preferred)
-      : safe_(safe), table_(safe.samples()), alphas_(std::move(alphas)), preferred_(preferred), all_(alphas_.size()) {
+  // `slack`: a bound on how far linear interpolation in the table can be
+  // from F_safe (see design_for).
+  Shift_search(const Safe_function& safe, std::vector<double> alphas, std::size_t preferred, double slack)
+      : safe_(safe), table_(safe.samples()), alphas_(std::move(alphas)), preferred_(preferred), slack_(slack),
+        all_(alphas_.size()) {
     for (std::size_t j = 0; j < all_.size(); ++j) all_[j] = j;
   }
 
@@ -109,8 +112,9 @@ class Shift_search {
     return fc > fd ? c : d;
   }
 
-  bool feeds(double shift, double width) const {
-    const Shift_values v = direct(shift);
+  bool feeds(double shift, double width) const { return feeds(shift, width, all_); }
+  bool feeds(double shift, double width, const std::vector<std::size_t>& others) const {
+    const Shift_values v = direct(shift, others);
     return v.preferred >= width && v.strongest_other < width;
   }
 
@@ -140,11 +144,22 @@ class Shift_search {
     }
   }
 
-  // A boundary between a shift that feeds and one that does not.
+  // A boundary between a shift that feeds and one that does not, bisected
+  // over the orientations whose tabled safe width comes within `slack_` of
+  // the width near the bracket (no other can cross it there).
   double bisect(double good, double bad, double width) const {
+    const double step = Safe_function::sample_step_degrees();
+    std::vector<std::size_t> others;
+    for (std::size_t j = 0; j < alphas_.size(); ++j) {
+      if (j == preferred_) continue;
+      double reach = 0;
+      for (double s : {std::min(good, bad) - step, good, bad, std::max(good, bad) + step})
+        reach = std::max(reach, from_table(alphas_[j] + s));
+      if (reach >= width - slack_) others.push_back(j);
+    }
     while (std::fabs(bad - good) > 1e-7) {
       const double middle = 0.5 * (good + bad);
-      (feeds(middle, width) ? good : bad) = middle;
+      (feeds(middle, width, others) ? good : bad) = middle;
     }
     return good;
   }
@@ -163,6 +178,7 @@ class Shift_search {
   const std::vector<double>& table_;
   std::vector<double> alphas_;
   std::size_t preferred_;
+  double slack_;
   std::vector<std::size_t> all_;
 };
 
@@ -224,9 +240,6 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     }
   }
 
-  std::vector<double> alphas;
-  for (const auto& s : stable) alphas.push_back(alpha_of(s));
-  const Shift_search search(safe, alphas, p);
 
   // Allowed shifts s = 90 - phi.
   const double margin_angle = options.min_trap_angle_degrees;
@@ -235,6 +248,13 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
 
   double scale = 0;  // the widest safe width of any orientation
   for (double w : safe.samples()) scale = std::max(scale, w);
+  // Linear interpolation between samples errs by at most about the part's
+  // radius times half a step (1/916 rad) per orientation: 1% of the widest
+  // safe width bounds it with room to spare.
+  const double interpolation_slack = 0.01 * scale;
+  std::vector<double> alphas;
+  for (const auto& s : stable) alphas.push_back(alpha_of(s));
+  const Shift_search search(safe, alphas, p, interpolation_slack);
   std::vector<double> candidates;
   if (options.gap_only) {
     candidates.push_back(0);
@@ -256,14 +276,14 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     std::sort(maxima.begin(), maxima.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     if (maxima.size() > refinement_candidates) maxima.resize(refinement_candidates);
     for (const auto& m : maxima) {
+      // A lead this far below zero is negative near this sample too.
+      if (m.second < -interpolation_slack) continue;
       const double a = std::max(low, m.first - step), b = std::min(high, m.first + step);
-      // Rivals within 1% of the widest safe width of the strongest: F_safe
-      // moves by at most about the part's diameter times the angle, so a
-      // table step (1/458 rad) hides less than half of that.
-      double refined = search.refine(a, b, search.rivals(m.first, 0.01 * scale));
+      double refined = search.refine(a, b, search.rivals(m.first, interpolation_slack));
       if (open_ends) refined = std::clamp(refined, -90 + 1e-9, 90 - 1e-9);
       candidates.push_back(search.direct(refined).lead() >= search.direct(m.first).lead() ? refined : m.first);
     }
+    if (candidates.empty()) candidates.push_back(maxima.front().first);
   }
 
   // Best lead first.
@@ -277,6 +297,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   if (!(best.lead() > lead_resolution * scale)) {
     design.reason = No_trap_reason::no_separating_shift;
     design.best_shortfall = best.lead();
+    for (auto& o : design.orientations) o.safe_width = safe(o.alpha_degrees + ranked.front().first);
     std::ostringstream out;
     out << "no " << (options.gap_only ? "gap (phi = 90 degrees)" : "allowed cut angle")
         << " gives " << orientation_name(preferred) << " a wider safe width than every other orientation; at the best, phi = "
@@ -285,20 +306,36 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     return design;
   }
 
-  for (const auto& [shift, v] : ranked) {
+  for (auto [shift, v] : ranked) {
     if (!(v.lead() > lead_resolution * scale)) break;
     Trap_design attempt = design;
     Guillotine_trap& trap = attempt.trap;
-    trap.phi_degrees = 90 - shift;
-    trap.width = 0.5 * (v.preferred + v.strongest_other);
-    trap.width_min = v.strongest_other;
-    trap.width_max = v.preferred;
-    if (options.gap_only) {
-      trap.phi_min_degrees = trap.phi_max_degrees = 90;
-    } else {
-      trap.phi_max_degrees = 90 - search.feeding_end(shift, trap.width, low);
-      trap.phi_min_degrees = 90 - search.feeding_end(shift, trap.width, high);
+    double shift_low = shift, shift_high = shift;
+    auto set_width = [&](const Shift_values& at) {
+      trap.width = 0.5 * (at.preferred + at.strongest_other);
+      trap.width_min = at.strongest_other;
+      trap.width_max = at.preferred;
+    };
+    set_width(v);
+    if (!options.gap_only) {
+      shift_low = search.feeding_end(shift, trap.width, low);
+      shift_high = search.feeding_end(shift, trap.width, high);
+      // The shift of largest lead may sit near an end of its feeding range
+      // (or on the allowed limit): set phi at the middle of that range so
+      // that both tolerances are useful, and the width at the middle of its
+      // range there.
+      const double middle = 0.5 * (shift_low + shift_high);
+      const Shift_values at_middle = search.direct(middle);
+      if (at_middle.lead() > lead_resolution * scale) {
+        shift = middle;
+        set_width(at_middle);
+        shift_low = search.feeding_end(shift, trap.width, low);
+        shift_high = search.feeding_end(shift, trap.width, high);
+      }
     }
+    trap.phi_degrees = 90 - shift;
+    trap.phi_min_degrees = 90 - shift_high;
+    trap.phi_max_degrees = 90 - shift_low;
     evaluate_design(part, push, safe, shift, attempt);
     if (attempt.verified) {
       attempt.status = Trap_status::designed;

@@ -1,5 +1,5 @@
-// Every file in tests/data/bad goes through both tools: exit status 2 and one
-// line on stderr that names the problem.
+// Every file in tests/data/bad goes through both tools (designing and
+// analysing): exit status 2 and one line on stderr that names the problem.
 
 #include <catch2/catch.hpp>
 
@@ -63,6 +63,7 @@ TEST_CASE("every bad part file is rejected by both tools with a message naming t
     check_rejected(run_command(FENCE_DESIGN_BINARY, {bad(c.file)}), c.message);
     check_rejected(run_command(FENCE_DESIGN_BINARY, {"--analyze", bad(c.file)}), c.message);
     check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {"--analyze", bad(c.file)}), c.message);
+    check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {bad(c.file)}), c.message);
   }
 }
 
@@ -80,6 +81,11 @@ TEST_CASE("every file in tests/data/bad has a case", "[cli][bad]") {
 TEST_CASE("missing files and directories are rejected", "[cli][bad]") {
   check_rejected(run_command(FENCE_DESIGN_BINARY, {"/nonexistent/part.json"}), "/nonexistent/part.json");
   check_rejected(run_command(FENCE_DESIGN_BINARY, {PARTFEED_TEST_DATA_DIR}), "directory");
+  check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {"/nonexistent/part.json"}), "/nonexistent/part.json");
+  check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {PARTFEED_TEST_DATA_DIR}), "directory");
+  // A bad file after a good one: nothing is printed for the good one either.
+  check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {std::string(PARTFEED_DATA_DIR) + "/parts/triangle.json", bad("bowtie.json")}),
+                 "edge 0-1 and edge 2-3 intersect");
 }
 
 TEST_CASE("bad options are rejected with status 2", "[cli][bad]") {
@@ -107,4 +113,39 @@ TEST_CASE("bad options are rejected with status 2", "[cli][bad]") {
   }
   CHECK(run_command(FENCE_DESIGN_BINARY, {}).status == 2);
   CHECK(run_command(GUILLOTINE_TRAP_BINARY, {"--bogus", part}).status == 2);
+}
+
+TEST_CASE("bad trap options are rejected with status 2 and a message naming the option", "[cli][bad]") {
+  const std::string part = std::string(PARTFEED_DATA_DIR) + "/parts/seed000_example.json";
+  struct Bad_option {
+    std::vector<std::string> options;
+    const char* message;
+  };
+  const std::vector<Bad_option> bad_options = {
+      {{"--orientation", "0"}, "--orientation"},  // 1-based: 0 is no orientation
+      {{"--orientation", "-1"}, "--orientation"},
+      {{"--orientation", "5"}, "--orientation 5"},  // the part has 4 stable orientations
+      {{"--orientation", "1.5"}, "--orientation"},
+      {{"--orientation", "two"}, "--orientation"},
+      {{"--min-trap-angle", "95"}, "--min-trap-angle"},
+      {{"--min-trap-angle", "90"}, "--min-trap-angle"},  // [0, 90): 90 leaves no angle
+      {{"--min-trap-angle", "-1"}, "--min-trap-angle"},
+      {{"--min-trap-angle", "nan"}, "--min-trap-angle"},
+      {{"--min-trap-angle", "inf"}, "--min-trap-angle"},
+      {{"--min-trap-angle", "abc"}, "--min-trap-angle"},
+      {{"--symmetry-tolerance", "5"}, "--symmetry-tolerance"},
+      {{"--format", "xml"}, "--format"},
+      {{"--bogus"}, "--bogus"},
+  };
+  for (const auto& c : bad_options) {
+    std::vector<std::string> arguments = c.options;
+    arguments.push_back(part);
+    INFO(arguments.front() << " " << (arguments.size() > 2 ? arguments[1] : ""));
+    check_rejected(run_command(GUILLOTINE_TRAP_BINARY, arguments), c.message);
+  }
+  // Checked for every part before any design is printed.
+  const std::string triangle = std::string(PARTFEED_DATA_DIR) + "/parts/triangle.json";
+  check_rejected(run_command(GUILLOTINE_TRAP_BINARY, {"--orientation", "4", part, triangle}), "--orientation 4");
+  CHECK(run_command(GUILLOTINE_TRAP_BINARY, {}).status == 2);
+  CHECK(run_command(GUILLOTINE_TRAP_BINARY, {"--orientation", "4", part}).status == 1);  // valid, parallel to 2
 }

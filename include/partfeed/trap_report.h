@@ -1,0 +1,40 @@
+#pragma once
+// Guillotine-trap designs as people and programs read them: a table, and one
+// line of JSON, in the track frame of MODEL.md section 4 (travel toward +x,
+// the wall on y = 0, angles counter-clockwise from +x, widths in input units).
+
+#include <string>
+
+#include "partfeed/guillotine_trap.h"
+#include "partfeed/part.h"
+#include "partfeed/push_function.h"
+#include "partfeed/safe_function.h"
+
+namespace partfeed {
+
+// "parallel_stable_edges", "no_separating_shift", "single_orientation" ("none" for none).
+const char* no_trap_reason_name(No_trap_reason reason);
+
+// Every stable orientation (index, contact normal, alpha on the track,
+// probability, safe width at the design's phi, passes or falls; a mark and a
+// footnote for orientations the physical rule would carry across), then the
+// trap (phi and g with their ranges and tolerances, the opening along the
+// track) and the brute-force verification; or the reason no trap exists.
+// `options` only words the header (how the orientation was chosen, which cut
+// angles were allowed). `safe` gives the safe widths at the best phi found
+// when no allowed phi separates the preferred orientation.
+std::string trap_design_text(const Part& part, const Push_function& push, const Safe_function& safe,
+                             const Trap_design& design, const Trap_options& options = {});
+
+// {"part": NAME, "status": "designed" | "no_trap", "preferred": p,
+//  "stable_orientations": [{"index", "contact_normal_deg", "alpha_deg",
+//  "probability", "safe_width", "passes", "physically_carried"}, ...],
+//  "trap": {"phi_deg", "width", "phi_range_deg": [lo, hi], "width_range": [lo, hi],
+//  "phi_tolerance_deg", "width_tolerance", "opening_length"} | null,
+//  "verified": bool, "physical_disagreements": [...], ...} on one line.
+// no_trap adds "reason", "message" and, by reason, "parallel_to" or
+// "best_phi_deg" and "best_shortfall".
+std::string trap_design_json(const Part& part, const Push_function& push, const Safe_function& safe,
+                             const Trap_design& design, const Trap_options& options = {});
+
+}  // namespace partfeed

@@ -1,0 +1,233 @@
+#include "partfeed/trap_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "io/number_format.h"
+
+namespace partfeed {
+
+namespace {
+
+// Decimal places that give a length about `significant` digits relative to
+// the part's size (lengths are in input units, whatever they are).
+int length_digits(const Part& part, int significant) {
+  const double d = part.diameter();
+  const int magnitude = d > 0 && std::isfinite(d) ? static_cast<int>(std::floor(std::log10(d))) : 0;
+  return std::clamp(significant - 1 - magnitude, 0, 12);
+}
+
+std::string orientation_list(const std::vector<int>& indices) {
+  std::string list;
+  for (int k : indices) list += (list.empty() ? "" : ", ") + std::to_string(k);
+  return list;
+}
+
+bool disagrees(const Trap_design& design, int index) {
+  const auto& d = design.physical_disagreements;
+  return std::find(d.begin(), d.end(), index) != d.end();
+}
+
+// The safe widths shown: at the design, or at the best phi found when no phi
+// separates (the library leaves them unset then); none otherwise.
+std::vector<std::optional<double>> shown_safe_widths(const Safe_function& safe, const Trap_design& design) {
+  std::vector<std::optional<double>> widths;
+  const double shift = 90 - design.trap.phi_degrees;
+  for (const Trap_orientation& o : design.orientations) {
+    if (design.status == Trap_status::designed)
+      widths.emplace_back(o.safe_width);
+    else if (design.reason == No_trap_reason::no_separating_shift)
+      widths.emplace_back(safe(o.alpha_degrees + shift));
+    else
+      widths.emplace_back(std::nullopt);
+  }
+  return widths;
+}
+
+std::string allowed_angles(const Trap_options& options) {
+  if (options.gap_only) return "phi = 90 only (--gap)";
+  if (options.min_trap_angle_degrees > 0)
+    return "[" + decimal(options.min_trap_angle_degrees, 3) + ", " + decimal(180 - options.min_trap_angle_degrees, 3) +
+           "] (--min-trap-angle)";
+  return "(0, 180)";
+}
+
+const Trap_orientation* find_orientation(const Trap_design& design, int index) {
+  for (const auto& o : design.orientations)
+    if (o.index == index) return &o;
+  return nullptr;
+}
+
+}  // namespace
+
+const char* no_trap_reason_name(No_trap_reason reason) {
+  switch (reason) {
+    case No_trap_reason::none: return "none";
+    case No_trap_reason::parallel_stable_edges: return "parallel_stable_edges";
+    case No_trap_reason::no_separating_shift: return "no_separating_shift";
+    case No_trap_reason::single_orientation: return "single_orientation";
+  }
+  return "none";
+}
+
+std::string trap_design_json(const Part& part, const Push_function& push, const Safe_function& safe,
+                             const Trap_design& design, const Trap_options& options) {
+  const int digits = length_digits(part, 10);
+  const bool designed = design.status == Trap_status::designed;
+  const auto widths = shown_safe_widths(safe, design);
+  nlohmann::json out;
+  out["part"] = part.name();
+  out["status"] = designed ? "designed" : "no_trap";
+  out["preferred"] = design.preferred;
+  if (const Trap_orientation* p = find_orientation(design, design.preferred))
+    out["feed_rate"] = rounded(p->probability, 6);
+  else
+    out["feed_rate"] = nullptr;
+  out["orientation_requested"] = options.orientation != 0;
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t j = 0; j < design.orientations.size(); ++j) {
+    const Trap_orientation& o = design.orientations[j];
+    nlohmann::json entry = {
+        {"index", o.index},
+        {"contact_normal_deg", rounded(o.contact_normal_degrees, 6)},
+        {"alpha_deg", rounded(o.alpha_degrees, 6)},
+        {"probability", rounded(o.probability, 6)},
+    };
+    if (widths[j])
+      entry["safe_width"] = rounded(*widths[j], digits);
+    else
+      entry["safe_width"] = nullptr;
+    if (designed) {
+      entry["passes"] = o.passes;
+      entry["physically_carried"] = o.physically_carried;
+    } else {
+      entry["passes"] = nullptr;
+      entry["physically_carried"] = nullptr;
+    }
+    list.push_back(entry);
+  }
+  out["stable_orientations"] = list;
+  if (designed) {
+    const Guillotine_trap& t = design.trap;
+    out["trap"] = {
+        {"phi_deg", rounded(t.phi_degrees, 6)},
+        {"width", rounded(t.width, digits)},
+        {"phi_range_deg", {rounded(t.phi_min_degrees, 6), rounded(t.phi_max_degrees, 6)}},
+        {"width_range", {rounded(t.width_min, digits), rounded(t.width_max, digits)}},
+        {"phi_tolerance_deg", rounded(t.phi_tolerance_degrees(), 6)},
+        {"width_tolerance", rounded(t.width_tolerance(), digits)},
+        {"opening_length", rounded(t.opening_length(), digits)},
+    };
+  } else {
+    out["trap"] = nullptr;
+    out["reason"] = no_trap_reason_name(design.reason);
+    out["message"] = design.message;
+    if (design.reason == No_trap_reason::parallel_stable_edges) out["parallel_to"] = design.parallel_to;
+    if (design.reason == No_trap_reason::no_separating_shift) {
+      out["best_phi_deg"] = rounded(design.trap.phi_degrees, 6);
+      out["best_shortfall"] = rounded(design.best_shortfall, digits);
+    }
+  }
+  out["verified"] = designed && design.verified;
+  out["physical_disagreements"] = design.physical_disagreements;
+  out["gap_only"] = options.gap_only;
+  out["min_trap_angle_deg"] = rounded(options.min_trap_angle_degrees, 6);
+  out["symmetry_order"] = push.symmetry_order();
+  return out.dump();
+}
+
+std::string trap_design_text(const Part& part, const Push_function& push, const Safe_function& safe,
+                             const Trap_design& design, const Trap_options& options) {
+  const int digits = length_digits(part, 5);
+  const bool designed = design.status == Trap_status::designed;
+  const auto widths = shown_safe_widths(safe, design);
+  std::ostringstream out;
+  out << "part " << part.name() << ": " << push.size() << (push.size() == 1 ? " stable orientation" : " stable orientations")
+      << ", symmetry order " << push.symmetry_order() << "\n";
+  const Trap_orientation* preferred = find_orientation(design, design.preferred);
+  const std::string rate = preferred ? " (feed rate " + decimal(preferred->probability, 4) + ")" : "";
+  if (designed) {
+    out << "guillotine trap feeding orientation " << design.preferred << rate
+        << (options.orientation != 0 ? ", as asked" : ", the most probable orientation a trap can feed") << "\n";
+  } else if (options.orientation != 0) {
+    out << "guillotine trap for orientation " << design.preferred << rate << ", as asked\n";
+  }
+  out << "cut angles allowed: " << allowed_angles(options) << "\n\n";
+
+  char line[256];
+  const char* width_header = designed ? "safe width" : design.reason == No_trap_reason::no_separating_shift ? "at best phi" : "safe width";
+  std::snprintf(line, sizeof line, "  %5s  %14s  %14s  %11s  %11s  %s\n", "index", "contact normal", "alpha on track",
+                "probability", width_header, "at the trap");
+  out << line;
+  bool footnote = false;
+  for (std::size_t j = 0; j < design.orientations.size(); ++j) {
+    const Trap_orientation& o = design.orientations[j];
+    std::string verdict = "-";
+    if (designed) {
+      verdict = o.passes ? "passes" : "falls";
+      if (o.index == design.preferred) verdict += " (fed)";
+      if (disagrees(design, o.index)) {
+        verdict += " *";
+        footnote = true;
+      }
+    } else if (o.index == design.preferred) {
+      verdict = "- (preferred)";
+    }
+    std::snprintf(line, sizeof line, "  %5d  %14s  %14s  %11s  %11s  %s\n", o.index,
+                  decimal(o.contact_normal_degrees, 3).c_str(), decimal(o.alpha_degrees, 3).c_str(),
+                  decimal(o.probability, 4).c_str(), widths[j] ? decimal(*widths[j], digits).c_str() : "-",
+                  verdict.c_str());
+    out << line;
+  }
+  out << "  (angles in degrees: contact normal in the part frame, alpha the rotation onto the track)\n";
+  if (footnote)
+    out << "  * rejected by the support-segment rule but would be carried across (physical rule)\n";
+  out << "\n";
+
+  if (!designed) {
+    out << "no trap: " << design.message << "\n";
+    return out.str();
+  }
+  const Guillotine_trap& t = design.trap;
+  out << "trap: phi = " << decimal(t.phi_degrees, 3) << " degrees to the travel direction";
+  if (options.gap_only)
+    out << " (a gap trap: --gap fixes phi)\n";
+  else
+    out << ", feeds for phi in [" << decimal(t.phi_min_degrees, 3) << ", " << decimal(t.phi_max_degrees, 3) << "] (+-"
+        << decimal(t.phi_tolerance_degrees(), 3) << ")\n";
+  out << "      width g = " << decimal(t.width, digits) << " (perpendicular to the cut), feeds for g in ("
+      << decimal(t.width_min, digits) << ", " << decimal(t.width_max, digits) << "] (+-"
+      << decimal(t.width_tolerance(), digits) << ")\n";
+  out << "      opening along the track g / sin(phi) = " << decimal(t.opening_length(), digits) << "\n";
+  std::vector<int> falling;
+  for (const auto& o : design.orientations)
+    if (o.index != design.preferred) falling.push_back(o.index);
+  if (design.verified) {
+    out << "verified by brute-force sweep: orientation " << design.preferred << " passes";
+    if (!falling.empty())
+      out << ", " << (falling.size() == 1 ? "orientation " : "orientations ") << orientation_list(falling)
+          << (falling.size() == 1 ? " falls" : " fall");
+    out << "\n";
+  } else {
+    out << "not verified: the brute-force sweep does not confirm this design\n";
+  }
+  if (std::sin(t.phi_degrees * 3.14159265358979323846 / 180) < 0.1)
+    out << "warning: the cut is within " << decimal(std::min(t.phi_degrees, 180 - t.phi_degrees), 3)
+        << " degrees of the travel direction, so its opening along the track is " << decimal(t.opening_length() / part.diameter(), 1)
+        << " part diameters long; --min-trap-angle keeps phi away from 0 and 180\n";
+  if (!design.physical_disagreements.empty())
+    out << "warning: under the physical rule (center of mass over the track-borne part's hull), "
+        << (design.physical_disagreements.size() == 1 ? "orientation " : "orientations ")
+        << orientation_list(design.physical_disagreements)
+        << " would be carried across: in practice this trap does not reject "
+        << (design.physical_disagreements.size() == 1 ? "it" : "them") << "\n";
+  return out.str();
+}
+
+}  // namespace partfeed

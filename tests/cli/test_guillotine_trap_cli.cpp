@@ -1,0 +1,462 @@
+// guillotine_trap on real part files: the seed's example, parallel stable
+// edges, a single stable edge, --orientation, --gap, --min-trap-angle, JSON
+// Lines, the physical-rule report and --svg.
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_command.h"
+
+using partfeed::test::run_command;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+std::string part(const char* name) { return std::string(PARTFEED_DATA_DIR) + "/parts/" + name; }
+
+nlohmann::json trap_json(const std::vector<std::string>& arguments, int expected_status = 0) {
+  std::vector<std::string> all = {"--format", "json"};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, all);
+  INFO(r.err);
+  REQUIRE(r.status == expected_status);
+  REQUIRE(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+  return nlohmann::json::parse(r.out);
+}
+
+const nlohmann::json& orientation(const nlohmann::json& design, int index) {
+  for (const auto& o : design["stable_orientations"])
+    if (o["index"] == index) return o;
+  FAIL("no stable orientation " << index);
+  throw;  // not reached
+}
+
+// What every designed trap must satisfy, whatever the part.
+void check_designed(const nlohmann::json& json) {
+  REQUIRE(json["status"] == "designed");
+  CHECK(json["verified"] == true);
+  const auto& trap = json["trap"];
+  REQUIRE(trap.is_object());
+  const double phi = trap["phi_deg"], width = trap["width"];
+  const double phi_lo = trap["phi_range_deg"][0], phi_hi = trap["phi_range_deg"][1];
+  const double width_lo = trap["width_range"][0], width_hi = trap["width_range"][1];
+  // phi lies in (0, 180); rounded to 6 decimals, a cut at the open end reads 0 or 180.
+  CHECK(phi >= 0.0);
+  CHECK(phi <= 180.0);
+  CHECK(phi_lo <= phi);
+  CHECK(phi <= phi_hi);
+  CHECK(width_lo < width);
+  CHECK(width <= width_hi);
+  if (std::sin(phi * pi / 180) > 0.01)
+    CHECK(trap["opening_length"].get<double>() == Approx(width / std::sin(phi * pi / 180)).epsilon(1e-6));
+  else
+    CHECK(trap["opening_length"].get<double>() > 100 * width);
+  const int preferred = json["preferred"];
+  double strongest_other = 0;
+  for (const auto& o : json["stable_orientations"]) {
+    const bool is_preferred = o["index"] == preferred;
+    INFO("orientation " << o["index"]);
+    CHECK(o["passes"] == is_preferred);
+    const double safe = o["safe_width"];
+    if (is_preferred) {
+      CHECK(safe >= width);
+      CHECK(safe == Approx(width_hi).epsilon(1e-9));
+    } else {
+      CHECK(safe < width);
+      strongest_other = std::max(strongest_other, safe);
+    }
+  }
+  if (json["stable_orientations"].size() > 1) CHECK(strongest_other == Approx(width_lo).epsilon(1e-9));
+}
+
+// Tags nest and close; returns what went wrong, or "" when all is well.
+std::string tag_problem(const std::string& xml) {
+  std::vector<std::string> open;
+  for (std::size_t at = xml.find('<'); at != std::string::npos; at = xml.find('<', at + 1)) {
+    const std::size_t end = xml.find('>', at);
+    if (end == std::string::npos) return "a tag never ends";
+    const std::string tag = xml.substr(at + 1, end - at - 1);
+    if (tag.empty()) return "an empty tag";
+    if (tag[0] == '?' || tag[0] == '!') continue;
+    if (tag[0] == '/') {
+      const std::string name = tag.substr(1);
+      if (open.empty() || open.back() != name) return "</" + name + "> closes nothing open";
+      open.pop_back();
+    } else if (tag.back() != '/') {
+      open.push_back(tag.substr(0, tag.find_first_of(" \n/")));
+    }
+    at = end;
+  }
+  return open.empty() ? "" : "<" + open.back() + "> never closed";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+// The SVG text of the group with this id, up to its </g>.
+std::string group(const std::string& svg, const std::string& id) {
+  const auto at = svg.find("id=\"" + id + "\"");
+  if (at == std::string::npos) return "";
+  return svg.substr(at, svg.find("</g>", at) - at);
+}
+
+// The points of the first polygon with this class inside `text` (SVG frame: y down).
+std::vector<std::pair<double, double>> polygon_points(const std::string& text, const std::string& css_class) {
+  std::vector<std::pair<double, double>> points;
+  const auto at = text.find("<polygon class=\"" + css_class + "\"");
+  if (at == std::string::npos) return points;
+  const auto begin = text.find("points=\"", at) + 8;
+  std::istringstream in(text.substr(begin, text.find('"', begin) - begin));
+  for (std::string pair; in >> pair;) {
+    const auto comma = pair.find(',');
+    points.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
+  }
+  return points;
+}
+
+class Scratch_folder {
+ public:
+  Scratch_folder() {
+    char name[] = "/tmp/partfeed_trap_test_XXXXXX";
+    if (!mkdtemp(name)) throw std::runtime_error("cannot create a scratch folder");
+    path_ = name;
+  }
+  ~Scratch_folder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  Scratch_folder(const Scratch_folder&) = delete;
+  Scratch_folder& operator=(const Scratch_folder&) = delete;
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename().string());
+    return names;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+TEST_CASE("seed 000's example part gets a verified trap that feeds its most probable orientation", "[cli][trap]") {
+  const auto json = trap_json({part("seed000_example.json")});
+  CHECK(json["part"] == "seed000_example");
+  check_designed(json);
+  for (const char* key : {"part", "status", "preferred", "stable_orientations", "trap", "verified"}) CHECK(json.contains(key));
+  for (const char* key : {"phi_deg", "width", "phi_range_deg", "width_range"}) CHECK(json["trap"].contains(key));
+  REQUIRE(json["stable_orientations"].size() == 4);
+  for (const auto& o : json["stable_orientations"])
+    for (const char* key : {"index", "contact_normal_deg", "alpha_deg", "probability", "safe_width", "passes"})
+      CHECK(o.contains(key));
+  // Orientation 3 (contact normal 180, probability 0.42) is the most probable
+  // and can be fed; alpha = 270 - contact normal.
+  CHECK(json["preferred"] == 3);
+  CHECK(json["feed_rate"].get<double>() == Approx(0.42009).margin(1e-5));
+  CHECK(orientation(json, 3)["alpha_deg"].get<double>() == Approx(90.0));
+  CHECK(orientation(json, 1)["alpha_deg"].get<double>() == Approx(270.0 - 12.154942).margin(1e-5));
+  CHECK(orientation(json, 4)["alpha_deg"].get<double>() == Approx(0.0));
+  // Orientations 2 and 4 rest on parallel edges (the outline's top and
+  // base): F_safe has period 180 degrees, so their safe widths agree.
+  CHECK(orientation(json, 2)["safe_width"].get<double>() ==
+        Approx(orientation(json, 4)["safe_width"].get<double>()).epsilon(1e-9));
+  // No gap trap feeds orientation 3 (see the --gap case), so the cut is oblique.
+  CHECK(std::abs(json["trap"]["phi_deg"].get<double>() - 90.0) > 1.0);
+  CHECK(json["trap"]["phi_tolerance_deg"].get<double>() > 1.0);
+  CHECK(json["physical_disagreements"].empty());
+}
+
+TEST_CASE("the text table lists every orientation and the trap with its tolerances", "[cli][trap]") {
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {part("seed000_example.json")});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* word : {"contact normal", "alpha on track", "probability", "safe width", "passes (fed)", "falls",
+                           "trap: phi = ", "feeds for phi in [", "width g = ", "feeds for g in (",
+                           "opening along the track g / sin(phi) = ", "verified by brute-force sweep"})
+    CHECK_THAT(r.out, Catch::Matchers::Contains(word));
+  CHECK(count(r.out, " falls") == 3);
+  CHECK(count(r.out, "passes") == 2);  // the table's "passes (fed)" and the verification line
+}
+
+TEST_CASE("option --gap: a gap trap, with safe widths checked by hand", "[cli][trap]") {
+  // phi = 90: F_safe(alpha_j) itself. Resting on its base (orientation 4,
+  // alpha 0) the part reaches 650 behind its center of mass (650, 1300) and
+  // the chord through it along the track reaches 1020 ahead: F_safe = 650.
+  // Orientation 2 rests on the parallel top edge: 650 too. Orientation 3
+  // (alpha 90) reaches 1300 ahead and 1950 behind along its chord: 1300.
+  // Orientation 1 beats them all, so it is the one a gap can feed.
+  const auto json = trap_json({"--gap", part("seed000_example.json")});
+  check_designed(json);
+  CHECK(json["gap_only"] == true);
+  CHECK(json["trap"]["phi_deg"].get<double>() == 90.0);
+  CHECK(json["trap"]["phi_range_deg"] == nlohmann::json::array({90.0, 90.0}));
+  CHECK(json["preferred"] == 1);
+  CHECK(orientation(json, 4)["safe_width"].get<double>() == Approx(650.0).epsilon(1e-9));
+  CHECK(orientation(json, 2)["safe_width"].get<double>() == Approx(650.0).epsilon(1e-9));
+  CHECK(orientation(json, 3)["safe_width"].get<double>() == Approx(1300.0).epsilon(1e-9));
+  CHECK(json["trap"]["width_range"][0].get<double>() == Approx(1300.0).epsilon(1e-9));
+  CHECK(json["trap"]["opening_length"].get<double>() == Approx(json["trap"]["width"].get<double>()));
+
+  // Asking a gap for orientation 3 fails: 1 has the wider safe width at phi = 90.
+  const auto three = trap_json({"--gap", "--orientation", "3", part("seed000_example.json")}, 1);
+  CHECK(three["status"] == "no_trap");
+  CHECK(three["reason"] == "no_separating_shift");
+  CHECK(three["trap"].is_null());
+  CHECK(three["best_phi_deg"].get<double>() == 90.0);
+  CHECK(three["best_shortfall"].get<double>() ==
+        Approx(1300.0 - orientation(json, 1)["safe_width"].get<double>()).epsilon(1e-9));
+  CHECK(orientation(three, 3)["safe_width"].get<double>() == Approx(1300.0).epsilon(1e-9));
+  CHECK_THAT(three["message"].get<std::string>(), Catch::Matchers::Contains("falls short"));
+}
+
+TEST_CASE("option --min-trap-angle keeps phi and its range within the allowed angles", "[cli][trap]") {
+  for (const char* limit : {"30", "60", "89.5"}) {
+    INFO("--min-trap-angle " << limit);
+    const double low = std::stod(limit);
+    const auto json = trap_json({"--min-trap-angle", limit, part("seed000_example.json")});
+    check_designed(json);
+    CHECK(json["min_trap_angle_deg"].get<double>() == low);
+    CHECK(json["trap"]["phi_deg"].get<double>() >= low - 1e-9);
+    CHECK(json["trap"]["phi_deg"].get<double>() <= 180 - low + 1e-9);
+    CHECK(json["trap"]["phi_range_deg"][0].get<double>() >= low - 1e-9);
+    CHECK(json["trap"]["phi_range_deg"][1].get<double>() <= 180 - low + 1e-9);
+  }
+  // Without a limit the seed's design puts phi at about 125.2 degrees; 60
+  // allows at most 120, so the design moves.
+  const auto free = trap_json({part("seed000_example.json")});
+  const auto limited = trap_json({"--min-trap-angle", "60", part("seed000_example.json")});
+  CHECK(free["trap"]["phi_deg"].get<double>() > 120.0);
+  CHECK(limited["trap"]["phi_deg"].get<double>() <= 120.0 + 1e-9);
+  // The triangle's orientation 3 is best fed by a cut along the track; a limit keeps it out.
+  const auto triangle = trap_json({"--orientation", "3", "--min-trap-angle", "10", part("triangle.json")});
+  check_designed(triangle);
+  CHECK(triangle["trap"]["phi_deg"].get<double>() >= 10.0);
+  CHECK(triangle["trap"]["phi_deg"].get<double>() <= 170.0);
+}
+
+TEST_CASE("option --orientation J: every stable orientation of several parts is designed or refused, never an error",
+          "[cli][trap]") {
+  struct Case {
+    const char* file;
+    int orientations;
+  };
+  for (const Case& c : {Case{"seed000_example.json", 4}, Case{"triangle.json", 3}, Case{"l_shape.json", 3},
+                        Case{"crescent.json", 3}, Case{"fork.json", 4}}) {
+    for (int j = 1; j <= c.orientations; ++j) {
+      INFO(c.file << " --orientation " << j);
+      const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", "--orientation", std::to_string(j), part(c.file)});
+      INFO(r.err);
+      REQUIRE((r.status == 0 || r.status == 1));
+      const auto json = nlohmann::json::parse(r.out);
+      CHECK(json["preferred"] == j);
+      CHECK(json["orientation_requested"] == true);
+      CHECK(json["stable_orientations"].size() == static_cast<std::size_t>(c.orientations));
+      if (r.status == 0)
+        check_designed(json);
+      else
+        CHECK(json["status"] == "no_trap");
+    }
+  }
+  // The seed part: 2 and 4 are parallel, 1 and 3 can be fed.
+  CHECK(trap_json({"--orientation", "1", part("seed000_example.json")})["preferred"] == 1);
+  const auto two = trap_json({"--orientation", "2", part("seed000_example.json")}, 1);
+  CHECK(two["reason"] == "parallel_stable_edges");
+  CHECK(two["parallel_to"] == 4);
+}
+
+TEST_CASE("parallel stable edges: no guillotine trap, exit 1, with the reason", "[cli][trap]") {
+  // Every edge of the 2 x 1 rectangle has a parallel twin.
+  const auto json = trap_json({part("rectangle_2x1.json")}, 1);
+  CHECK(json["status"] == "no_trap");
+  CHECK(json["reason"] == "parallel_stable_edges");
+  CHECK(json["trap"].is_null());
+  CHECK(json["verified"] == false);
+  CHECK(json["preferred"] == 2);  // the most probable (a long edge, 0.352)
+  CHECK(json["parallel_to"] == 4);
+  CHECK_THAT(json["message"].get<std::string>(), Catch::Matchers::Contains("parallel"));
+  for (const auto& o : json["stable_orientations"]) {
+    CHECK(o["safe_width"].is_null());
+    CHECK(o["passes"].is_null());
+  }
+  CHECK(trap_json({"--orientation", "1", part("rectangle_2x1.json")}, 1)["parallel_to"] == 3);
+
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {part("rectangle_2x1.json")});
+  CHECK(r.status == 1);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("no trap: "));
+  CHECK_THAT(r.out, Catch::Matchers::Contains("parallel to that of orientation 4"));
+  CHECK_THAT(r.out, Catch::Matchers::Contains("180 degrees"));
+}
+
+TEST_CASE("a part with a single stable orientation needs no trap", "[cli][trap]") {
+  const auto json = trap_json({part("single_stable.json")}, 1);
+  CHECK(json["status"] == "no_trap");
+  CHECK(json["reason"] == "single_orientation");
+  CHECK(json["preferred"] == 1);
+  CHECK(json["stable_orientations"].size() == 1);
+  CHECK(json["feed_rate"].get<double>() == 1.0);
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {part("single_stable.json")});
+  CHECK(r.status == 1);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("single stable orientation"));
+}
+
+TEST_CASE("the physical rule's disagreement is marked and explained", "[cli][trap]") {
+  // The L fed on orientation 2: orientation 3 (upright on its foot) falls
+  // under the seed's support-segment rule, but the physical rule carries it.
+  const auto json = trap_json({"--orientation", "2", part("l_shape.json")});
+  check_designed(json);
+  CHECK(json["physical_disagreements"] == nlohmann::json::array({3}));
+  CHECK(orientation(json, 3)["passes"] == false);
+  CHECK(orientation(json, 3)["physically_carried"] == true);
+  CHECK(orientation(json, 1)["physically_carried"] == false);
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--orientation", "2", part("l_shape.json")});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("falls *"));
+  CHECK_THAT(r.out, Catch::Matchers::Contains(
+                        "* rejected by the support-segment rule but would be carried across (physical rule)"));
+  CHECK_THAT(r.out, Catch::Matchers::Contains("warning: under the physical rule"));
+  // Without disagreements there is no footnote.
+  const auto seed = run_command(GUILLOTINE_TRAP_BINARY, {part("seed000_example.json")});
+  CHECK_THAT(seed.out, !Catch::Matchers::Contains("physical rule"));
+}
+
+TEST_CASE("several parts give one JSON line each, in input order, and exit 1 when one has no trap", "[cli][trap]") {
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("triangle.json"), part("seed000_example.json"),
+                                                      part("square.json"), part("l_shape.json")});
+  INFO(r.err);
+  CHECK(r.status == 1);
+  std::istringstream lines(r.out);
+  std::vector<std::string> names, statuses;
+  for (std::string line; std::getline(lines, line);) {
+    const auto json = nlohmann::json::parse(line);
+    names.push_back(json["part"]);
+    statuses.push_back(json["status"]);
+  }
+  CHECK(names == std::vector<std::string>{"triangle", "seed000_example", "square", "l_shape"});
+  CHECK(statuses == std::vector<std::string>{"designed", "designed", "no_trap", "designed"});
+
+  const auto all_designed =
+      run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("triangle.json"), part("seed000_example.json")});
+  CHECK(all_designed.status == 0);
+  // Each part's line is the one it gets alone.
+  CHECK(all_designed.out == run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("triangle.json")}).out +
+                                run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("seed000_example.json")}).out);
+  // Text: one block per part, separated by a blank line.
+  const auto text = run_command(GUILLOTINE_TRAP_BINARY, {part("triangle.json"), part("seed000_example.json")});
+  CHECK(text.status == 0);
+  CHECK(text.out.find("part triangle:") < text.out.find("\n\npart seed000_example:"));
+}
+
+TEST_CASE("option --analyze still prints the part analysis", "[cli][trap]") {
+  const auto trap = run_command(GUILLOTINE_TRAP_BINARY, {"--analyze", part("seed000_example.json")});
+  const auto fence = run_command(FENCE_DESIGN_BINARY, {"--analyze", part("seed000_example.json")});
+  CHECK(trap.status == 0);
+  CHECK(trap.out == fence.out);
+  CHECK_THAT(trap.out, Catch::Matchers::Contains("stable orientations"));
+}
+
+TEST_CASE("option --svg draws the track, the cut and the part in every stable orientation", "[cli][trap][svg]") {
+  Scratch_folder folder;
+  const std::string svg_path = folder.file("seed.svg");
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--svg", svg_path, part("seed000_example.json")});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("verified by brute-force sweep"));  // still printed
+  CHECK(folder.entries() == std::vector<std::string>{"seed.svg"});
+  const std::string svg = partfeed::test::read_file(svg_path);
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(tag_problem(svg).empty());
+  CHECK_THAT(svg, Catch::Matchers::Contains("<title>guillotine trap for seed000_example"));
+  CHECK(count(svg, "class=\"wall\"") == 1);
+  CHECK(count(svg, "id=\"cut\"") == 1);
+  CHECK(count(svg, "class=\"cut-line\"") == 2);
+  CHECK(count(svg, "<polygon class=\"cut\"") == 1);
+  CHECK(count(svg, "id=\"orientation-") == 4);
+  CHECK(count(svg, "class=\"orientation passes\"") == 1);
+  CHECK(count(svg, "class=\"orientation falls\"") == 3);
+  CHECK(group(svg, "orientation-3").size() > 0);
+  CHECK(svg.find("class=\"orientation passes\" id=\"orientation-3\"") != std::string::npos);
+  // Each part rests on the wall: its lowest point is on y = 0 (SVG's y points down).
+  for (int j = 1; j <= 4; ++j) {
+    INFO("orientation " << j);
+    const auto points = polygon_points(group(svg, "orientation-" + std::to_string(j)), "part");
+    REQUIRE(points.size() == 5);  // the outline's 5 vertices
+    double lowest = -1e300;
+    for (const auto& p : points) lowest = std::max(lowest, p.second);
+    CHECK(lowest == Approx(0.0).margin(1.0));
+  }
+  // The cut's two lines are g / sin(phi) apart along the wall (y = 0).
+  const auto json = trap_json({part("seed000_example.json")});
+  const auto band = polygon_points(svg.substr(svg.find("id=\"cut\"")), "cut");
+  REQUIRE(band.size() == 4);
+  CHECK(std::abs(band[1].first - band[0].first) ==
+        Approx(json["trap"]["opening_length"].get<double>()).margin(2.0));
+  // The plot of F_safe, with a marker per orientation and the line at g.
+  CHECK(count(svg, "id=\"orientation-") == 4);
+  const std::string plot = svg.substr(svg.find("<g class=\"safe-function\">"));
+  CHECK(count(plot, "class=\"marker ") == 4);
+  CHECK(count(plot, "class=\"trap-width\"") == 1);
+  CHECK(count(plot, "class=\"safe\"") == 1);
+}
+
+TEST_CASE("option --svg: no file without a trap, one part file only, the path checked first", "[cli][trap][svg]") {
+  Scratch_folder folder;
+  const std::string svg_path = folder.file("x.svg");
+  SECTION("no trap") {
+    const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--svg", svg_path, part("rectangle_2x1.json")});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.out, Catch::Matchers::Contains("no trap"));
+  }
+  SECTION("several parts") {
+    const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--svg", svg_path, part("triangle.json"), part("seed000_example.json")});
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Matchers::Contains("--svg takes one part file"));
+  }
+  SECTION("with --analyze") {
+    const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--svg", svg_path, "--analyze", part("seed000_example.json")});
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+  }
+  SECTION("a missing folder") {
+    const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--svg", "/nonexistent/dir/x.svg", part("seed000_example.json")});
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Matchers::Contains("/nonexistent/dir/x.svg"));
+  }
+  CHECK(folder.entries().empty());
+}
+
+TEST_CASE("a cut nearly along the track is reported and drawn only in part", "[cli][trap][svg]") {
+  // The triangle's orientation 3 is fed best with phi at the open end of (0, 180).
+  Scratch_folder folder;
+  const std::string svg_path = folder.file("t.svg");
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--orientation", "3", "--svg", svg_path, part("triangle.json")});
+  REQUIRE(r.status == 0);
+  const auto json = trap_json({"--orientation", "3", part("triangle.json")});
+  const double phi = json["trap"]["phi_deg"];
+  if (std::sin(phi * pi / 180) < 0.1) {
+    CHECK_THAT(r.out, Catch::Matchers::Contains("warning: the cut is within"));
+    const std::string svg = partfeed::test::read_file(svg_path);
+    CHECK(tag_problem(svg).empty());
+    CHECK_THAT(svg, Catch::Matchers::Contains("runs on beyond this drawing"));
+    CHECK(svg.size() < 200000);
+  } else {
+    CHECK_THAT(r.out, !Catch::Matchers::Contains("warning: the cut is within"));
+  }
+}

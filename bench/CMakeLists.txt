@@ -16,3 +16,12 @@ target_compile_definitions(bench_fence PRIVATE PARTFEED_BUILD_TYPE="$<CONFIG>"
 if(BUILD_TESTING)
   add_test(NAME bench_fence_smoke COMMAND bench_fence --quick)
 endif()
+
+add_executable(bench_trap bench_trap.cpp)
+target_link_libraries(bench_trap PRIVATE partfeed_trap partfeed_io partfeed_core Eigen3::Eigen partfeed_warnings)
+# The brute-force sweep's own cost is timed too (an internal header).
+target_include_directories(bench_trap PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(bench_trap PRIVATE PARTFEED_BUILD_TYPE="$<CONFIG>")
+if(BUILD_TESTING)
+  add_test(NAME bench_trap_smoke COMMAND bench_trap --quick)
+endif()

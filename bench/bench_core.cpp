@@ -39,6 +39,7 @@
 #include <sched.h>
 #endif
 
+#include "bench_outlines.h"
 #include "machine.h"
 #include "partfeed/convex_hull.h"
 #include "partfeed/errors.h"
@@ -53,97 +54,11 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Integer_point = std::pair<std::int64_t, std::int64_t>;
+using partfeed::bench::Outline;
 
-constexpr double pi = 3.14159265358979323846;
 
 // Keeps the optimiser from dropping work whose result is otherwise unused.
 volatile std::size_t sink = 0;
-
-// ---------------------------------------------------------------- outlines
-
-struct Outline {
-  std::string shape;
-  std::size_t size = 0;
-  std::string json;
-};
-
-// Consecutive vertices turning strictly counter-clockwise about the origin,
-// winding once, make a simple polygon; rounding must not have broken that.
-void check_star_shaped(const std::vector<Integer_point>& points, const std::string& what) {
-  double turned = 0;
-  for (std::size_t k = 0, n = points.size(); k < n; ++k) {
-    const auto [x0, y0] = points[k];
-    const auto [x1, y1] = points[(k + 1) % n];
-    const std::int64_t cross = x0 * y1 - y0 * x1;
-    if (cross <= 0) throw std::logic_error(what + ": rounding broke the angular order at vertex " + std::to_string(k));
-    turned += std::atan2(static_cast<double>(cross), static_cast<double>(x0 * x1 + y0 * y1));
-  }
-  if (std::abs(turned - 2 * pi) > 1e-6) throw std::logic_error(what + ": the outline does not wind once");
-}
-
-// "-123.456" from -123456 with three decimals.
-void append_decimal(std::string& out, std::int64_t scaled, int decimals) {
-  if (scaled < 0) out += '-';
-  const std::uint64_t magnitude = static_cast<std::uint64_t>(scaled < 0 ? -scaled : scaled);
-  std::uint64_t unit = 1;
-  for (int i = 0; i < decimals; ++i) unit *= 10;
-  out += std::to_string(magnitude / unit);
-  if (decimals == 0) return;
-  std::string fraction = std::to_string(magnitude % unit);
-  out += '.';
-  out.append(static_cast<std::size_t>(decimals) - fraction.size(), '0');
-  out += fraction;
-}
-
-std::string part_json(const std::string& name, const std::vector<Integer_point>& points, int decimals) {
-  std::string json = "{\n  \"name\": \"" + name + "\",\n  \"units\": \"mm\",\n  \"vertices\": [\n";
-  json.reserve(json.size() + points.size() * 32);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    json += "    [";
-    append_decimal(json, points[k].first, decimals);
-    json += ", ";
-    append_decimal(json, points[k].second, decimals);
-    json += k + 1 < points.size() ? "],\n" : "]\n";
-  }
-  json += "  ]\n}\n";
-  return json;
-}
-
-// Semi-axes 1000 and 600 (mm) with three decimals, written as JSON numbers
-// such as 999.980, which the reader takes exactly.
-Outline ellipse(std::size_t n) {
-  constexpr int decimals = 3;
-  constexpr double a = 1000e3, b = 600e3;  // in units of 10^-3
-  std::vector<Integer_point> points;
-  points.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * pi * static_cast<double>(k) / static_cast<double>(n);
-    points.emplace_back(std::llround(a * std::cos(t)), std::llround(b * std::sin(t)));
-  }
-  const std::string name = "ellipse_" + std::to_string(n);
-  check_star_shaped(points, name);
-  return {"ellipse", n, part_json(name, points, decimals)};
-}
-
-// One angle per sector, jittered; radii uniform in [R/2, R]; integer
-// coordinates. A fixed seed makes every run time the same outlines.
-Outline star(std::size_t n) {
-  constexpr double radius = 1e8;
-  std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double sector = 2 * pi / static_cast<double>(n);
-  std::vector<Integer_point> points;
-  points.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double angle = sector * (static_cast<double>(k) + 0.9 * unit(random));
-    const double r = radius * (0.5 + 0.5 * unit(random));
-    points.emplace_back(std::llround(r * std::cos(angle)), std::llround(r * std::sin(angle)));
-  }
-  const std::string name = "star_" + std::to_string(n);
-  check_star_shaped(points, name);
-  return {"star", n, part_json(name, points, 0)};
-}
 
 // ---------------------------------------------------------------- timing
 
@@ -409,7 +324,7 @@ int main(int argc, char** argv) {
   const std::string load_before = load_average();
   try {
     std::vector<Result> results;
-    const std::pair<std::string, Outline (*)(std::size_t)> makers[] = {{"ellipse", ellipse}, {"star", star}};
+    const std::pair<std::string, Outline (*)(std::size_t)> makers[] = {{"ellipse", partfeed::bench::ellipse}, {"star", partfeed::bench::star}};
     for (const auto& [shape, make] : makers) {
       if (!only_shape.empty() && shape != only_shape) continue;
       for (std::size_t i = 0; i < sizes.size(); ++i) {

@@ -3,9 +3,9 @@
 # -fsanitize=fuzzer-no-link,address,undefined). Only these executables link
 # libFuzzer's main. Run them through scripts/fuzz.sh; see fuzz/README.md.
 
-foreach(harness fuzz_part_reader fuzz_fence_design)
+foreach(harness fuzz_part_reader fuzz_fence_design fuzz_guillotine_trap)
   add_executable(${harness} ${harness}.cpp)
-  target_link_libraries(${harness} PRIVATE partfeed_io partfeed_fence partfeed_core partfeed_warnings)
+  target_link_libraries(${harness} PRIVATE partfeed_io partfeed_fence partfeed_trap partfeed_core partfeed_warnings)
   target_compile_options(${harness} PRIVATE -fsanitize=fuzzer)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()

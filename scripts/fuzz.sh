@@ -21,9 +21,9 @@ case $mode in all|regress|fuzz) ;; *) echo "usage: $0 [all|regress|fuzz]" >&2; e
 build_dir=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
 regression_dir=$root/tests/data/fuzz_regressions
-harnesses=(fuzz_part_reader fuzz_fence_design)
-# Per-harness libFuzzer flags: the designer harness ignores inputs over 4 KiB.
-declare -A harness_flags=([fuzz_part_reader]="" [fuzz_fence_design]="-max_len=4096")
+harnesses=(fuzz_part_reader fuzz_fence_design fuzz_guillotine_trap)
+# Per-harness libFuzzer flags: the designer harnesses ignore inputs over 4 KiB.
+declare -A harness_flags=([fuzz_part_reader]="" [fuzz_fence_design]="-max_len=4096" [fuzz_guillotine_trap]="-max_len=4096")
 common_flags=(-timeout=10 -rss_limit_mb=2048)
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 

@@ -14,7 +14,9 @@
 // every other's by most; phi is then set at the middle of the range of
 // angles over which that trap feeds, and the width at the middle of its
 // range (above the strongest other orientation's safe width, up to the
-// preferred one's). Before it is returned an
+// preferred one's). Among candidate angles of positive lead, one under which
+// the physical rule also rejects every other orientation is preferred.
+// Before it is returned an
 // independent brute-force sweep in the track frame (no guillotine principle,
 // no cones) confirms that the preferred orientation passes and every other
 // falls, and checks every orientation under the physical rule too.

@@ -78,7 +78,7 @@ class Safe_function {
 
   // F_safe at k * sample_step_degrees() for k = 0 .. sample_count - 1, over
   // one period [0, 180) (computed once, on first use, by any thread).
-  static constexpr std::size_t sample_count = 1440;
+  static constexpr std::size_t sample_count = 720;
   static constexpr double sample_step_degrees() { return 180.0 / sample_count; }
   const std::vector<double>& samples() const;
   // The pieces over [0, 180), in order (computed once, on first use).

@@ -31,7 +31,8 @@ struct Curve {
   double high = 0;                   // Lb
   double p = 0, q = 0;
   std::size_t cone = 0;
-  bool saturated = false;
+  bool saturated = false;  // the sweep is past its low end
+  bool growing = false;    // it entered the sweep undominated
 
   double ahead_at(double x) const { return x / (p * x + q); }
 };
@@ -105,21 +106,34 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;
 
-  // Events: every rear reach at which a chord enters or a curve saturates.
-  std::vector<std::pair<double, std::size_t>> events{{0.0, none}};
-  for (const auto& c : corners) events.push_back({c.behind, c.cone});
-  for (const auto& c : curves) {
-    events.push_back({c.low, c.cone});
-    events.push_back({c.high, c.cone});
+  // Events: every rear reach at which a chord enters or a curve saturates,
+  // farthest first (one sort; x = 0 closes the sweep).
+  enum class Event_kind { corner, curve_entry, curve_saturation, origin };
+  struct Event {
+    double x;
+    Event_kind kind;
+    std::size_t index;
+  };
+  std::vector<Event> events;
+  events.reserve(1 + corners.size() + 2 * curves.size());
+  events.push_back({0.0, Event_kind::origin, 0});
+  for (std::size_t i = 0; i < corners.size(); ++i) events.push_back({corners[i].behind, Event_kind::corner, i});
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    events.push_back({curves[i].high, Event_kind::curve_entry, i});
+    events.push_back({curves[i].low, Event_kind::curve_saturation, i});
   }
-  std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  events.erase(std::unique(events.begin(), events.end(),
-                           [](const auto& a, const auto& b) { return a.first == b.first; }),
-               events.end());
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.x > b.x; });
+  auto cone_of = [&](const Event& e) {
+    switch (e.kind) {
+      case Event_kind::corner: return corners[e.index].cone;
+      case Event_kind::origin: return none;
+      default: return curves[e.index].cone;
+    }
+  };
 
   Best best;
   // Beyond the longest rear reach nothing holds the part behind C.
-  best.result = {events.front().first, Bound_kind::fall_backward, events.front().second, none};
+  best.result = {events.front().x, Bound_kind::fall_backward, cone_of(events.front()), none};
   {
     double front = 0;
     std::size_t front_cone = none;
@@ -130,17 +144,9 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
     best.offer(front, Bound_kind::fall_forward, none, front_cone);
   }
 
-  std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.behind > b.behind; });
-  std::vector<std::size_t> by_entry(curves.size()), by_saturation(curves.size());
-  for (std::size_t i = 0; i < curves.size(); ++i) by_entry[i] = by_saturation[i] = i;
-  std::sort(by_entry.begin(), by_entry.end(), [&](std::size_t a, std::size_t b) { return curves[a].high > curves[b].high; });
-  std::sort(by_saturation.begin(), by_saturation.end(),
-            [&](std::size_t a, std::size_t b) { return curves[a].low > curves[b].low; });
-
   double constant = 0;  // the largest front reach that no longer depends on x
   std::size_t constant_cone = none;
   std::vector<std::size_t> growing;
-  std::size_t next_corner = 0, next_entry = 0, next_saturation = 0;
 
   // h(x) on the current interval, and which cone gives it.
   auto front_reach = [&](double x) {
@@ -172,30 +178,43 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
                ahead_cone);
   };
 
-  for (std::size_t i = 0; i + 1 < events.size(); ++i) {
-    const double upper = events[i].first, lower = events[i + 1].first;
+  for (std::size_t i = 0; i < events.size();) {
+    // Apply every event at this rear reach.
+    const double upper = events[i].x;
+    const std::size_t upper_cone = cone_of(events[i]);
     const double constant_before = constant;
-    for (; next_corner < corners.size() && corners[next_corner].behind >= upper; ++next_corner)
-      if (corners[next_corner].ahead > constant) constant = corners[next_corner].ahead, constant_cone = corners[next_corner].cone;
-    for (; next_saturation < by_saturation.size() && curves[by_saturation[next_saturation]].low >= upper;
-         ++next_saturation) {
-      Curve& c = curves[by_saturation[next_saturation]];
-      c.saturated = true;
-      if (c.ahead_at_low > constant) constant = c.ahead_at_low, constant_cone = c.cone;
+    bool saturated = false;
+    std::size_t j = i;
+    for (; j < events.size() && events[j].x == upper; ++j) {
+      const Event& e = events[j];
+      if (e.kind == Event_kind::corner) {
+        if (corners[e.index].ahead > constant) constant = corners[e.index].ahead, constant_cone = corners[e.index].cone;
+      } else if (e.kind == Event_kind::curve_entry) {
+        if (curves[e.index].ahead_at_low > constant) {
+          growing.push_back(e.index);
+          curves[e.index].growing = true;
+        }
+      } else if (e.kind == Event_kind::curve_saturation) {
+        Curve& c = curves[e.index];
+        c.saturated = true;
+        saturated = saturated || c.growing;
+        if (c.ahead_at_low > constant) constant = c.ahead_at_low, constant_cone = c.cone;
+      }
     }
     // A curve never reaches farther ahead than at its low end: once the
     // constant reaches that, the curve is dominated for good (and on parts
     // with many cones most curves are, which keeps this sweep near-linear).
     auto dominated = [&](std::size_t g) { return curves[g].saturated || curves[g].ahead_at_low <= constant; };
-    if (constant != constant_before || next_saturation > 0)
+    if (constant != constant_before || saturated)
       growing.erase(std::remove_if(growing.begin(), growing.end(), dominated), growing.end());
-    for (; next_entry < by_entry.size() && curves[by_entry[next_entry]].high >= upper; ++next_entry)
-      if (!dominated(by_entry[next_entry])) growing.push_back(by_entry[next_entry]);
+    i = j;
+    if (i == events.size()) break;
+    const double lower = events[i].x;
 
     // x + h(x) on (lower, upper]: its infimum is at an end, where one curve's
     // horizontal length is least, or where h changes hands.
-    offer_at(upper, events[i].second);
-    offer_at(lower, events[i + 1].second);
+    offer_at(upper, upper_cone);
+    offer_at(lower, cone_of(events[i]));
     auto inside = [&](double x) { return x > lower && x < upper; };
     for (std::size_t a = 0; a < growing.size(); ++a) {
       const Curve& c = curves[growing[a]];

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,7 +24,7 @@ constexpr double degree = pi / 180;
 // cannot be told from a tie by the evaluation (doubles on exact structure).
 constexpr double lead_resolution = 1e-9;
 constexpr int refinement_candidates = 4;
-constexpr int golden_iterations = 28;
+constexpr int golden_iterations = 22;
 
 double wrap_360(double a) {
   a = std::fmod(a, 360.0);
@@ -157,7 +158,7 @@ class Shift_search {
         reach = std::max(reach, from_table(alphas_[j] + s));
       if (reach >= width - slack_) others.push_back(j);
     }
-    while (std::fabs(bad - good) > 1e-7) {
+    while (std::fabs(bad - good) > 1e-6) {
       const double middle = 0.5 * (good + bad);
       (feeds(middle, width, others) ? good : bad) = middle;
     }
@@ -249,7 +250,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   double scale = 0;  // the widest safe width of any orientation
   for (double w : safe.samples()) scale = std::max(scale, w);
   // Linear interpolation between samples errs by at most about the part's
-  // radius times half a step (1/916 rad) per orientation: 1% of the widest
+  // radius times half a step (1/458 rad) per orientation: 1% of the widest
   // safe width bounds it with room to spare.
   const double interpolation_slack = 0.01 * scale;
   std::vector<double> alphas;
@@ -276,10 +277,13 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     std::sort(maxima.begin(), maxima.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     if (maxima.size() > refinement_candidates) maxima.resize(refinement_candidates);
     for (const auto& m : maxima) {
-      // A lead this far below zero is negative near this sample too.
-      if (m.second < -interpolation_slack) continue;
+      // A lead this far below zero is negative near this sample too, and
+      // one this far below the best cannot overtake it.
+      if (m.second < -interpolation_slack || m.second < maxima.front().second - 2 * interpolation_slack) continue;
       const double a = std::max(low, m.first - step), b = std::min(high, m.first + step);
-      double refined = search.refine(a, b, search.rivals(m.first, interpolation_slack));
+      // Refined against the orientations near the strongest only: this picks
+      // the shift; its lead is then evaluated against all of them.
+      double refined = search.refine(a, b, search.rivals(m.first, 0.2 * interpolation_slack));
       if (open_ends) refined = std::clamp(refined, -90 + 1e-9, 90 - 1e-9);
       candidates.push_back(search.direct(refined).lead() >= search.direct(m.first).lead() ? refined : m.first);
     }
@@ -306,6 +310,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     return design;
   }
 
+  std::optional<Trap_design> first_verified;
   for (auto [shift, v] : ranked) {
     if (!(v.lead() > lead_resolution * scale)) break;
     Trap_design attempt = design;
@@ -337,11 +342,15 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     trap.phi_min_degrees = 90 - shift_high;
     trap.phi_max_degrees = 90 - shift_low;
     evaluate_design(part, push, safe, shift, attempt);
-    if (attempt.verified) {
-      attempt.status = Trap_status::designed;
-      return attempt;
-    }
+    if (!attempt.verified) continue;
+    attempt.status = Trap_status::designed;
+    // A trap that the physical rule says carries a rejected orientation
+    // across does not work in practice: keep looking among the candidates
+    // for one that it does not, else return the best with its report.
+    if (attempt.physical_disagreements.empty()) return attempt;
+    if (!first_verified) first_verified = std::move(attempt);
   }
+  if (first_verified) return *first_verified;
   throw std::logic_error("guillotine trap: the brute-force check rejected every candidate design for " +
                          orientation_name(preferred) + " of " + (part.name().empty() ? "the part" : part.name()));
 }

@@ -147,3 +147,26 @@ TEST_CASE("the trap check rejects a trap wider than the preferred orientation's 
   CHECK_FALSE(
       check_guillotine_trap(seed.part, seed.push, d.trap.phi_degrees, d.trap.width_min * 0.99).feeds(d.preferred));
 }
+
+TEST_CASE("a fork whose tines and handle rest on opposite sides of the cut gets the physical-rule report",
+          "[trap][design][physical]") {
+  // data/parts/fork.json has a rectangular hull: its stable edges come in
+  // parallel pairs and no trap exists. With a pointed handle, orientation 1
+  // (resting on the tines' ends) can be fed; lying on its side (2 and 3) the
+  // part is rejected by the seed's rule, but its tines and handle rest on the
+  // two sides of the cut and hold the center of mass up (a tripod).
+  const Example fork("fork_pointed.json");
+  const Trap_design d = fork.design();
+  REQUIRE(d.status == Trap_status::designed);
+  CHECK(d.preferred == 1);
+  CHECK(d.verified);
+  CHECK(d.physical_disagreements == std::vector<int>{2, 3});
+  for (const auto& o : d.orientations) CHECK(o.physically_carried == true);
+
+  const Example plain_fork("fork.json");
+  for (const auto& s : plain_fork.push.stable_orientations()) {
+    Trap_options options;
+    options.orientation = s.index;
+    CHECK(plain_fork.design(options).reason == No_trap_reason::parallel_stable_edges);
+  }
+}

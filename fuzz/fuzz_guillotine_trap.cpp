@@ -1,0 +1,72 @@
+// libFuzzer harness for the trap designer: the input is a part file (WKT
+// when its first non-blank text is "POLYGON", JSON otherwise), read under
+// small limits; then the push function, the safe function, and
+// design_guillotine_trap with default options. partfeed::Error is fine; any
+// other exception (the designer throws std::logic_error when the brute-force
+// check rejects every candidate), a crash, a sanitizer report, a hang, a
+// non-finite safe width, or a returned trap that the independent check does
+// not confirm is a finding. See fuzz/README.md.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+#include "partfeed/errors.h"
+#include "partfeed/guillotine_trap.h"
+#include "partfeed/part.h"
+#include "partfeed/part_reader.h"
+#include "partfeed/push_function.h"
+#include "partfeed/safe_function.h"
+
+namespace {
+
+constexpr std::size_t max_input_bytes = 4096;
+constexpr std::size_t max_vertices = 48;
+constexpr std::size_t max_coordinate_bits = 256;
+
+[[noreturn]] void finding(const std::string& what) {
+  std::fprintf(stderr, "fuzz_guillotine_trap: %s\n", what.c_str());
+  std::abort();
+}
+
+void design(const std::string& text) {
+  partfeed::Part_limits limits;
+  limits.max_vertices = max_vertices;
+  limits.max_coordinate_bits = max_coordinate_bits;
+  partfeed::Part_description description = partfeed::parse_part_text(text, "fuzz input", limits);
+  const partfeed::Part part(std::move(description.vertices), std::move(description.center_of_mass),
+                            std::move(description.name), limits);
+  const partfeed::Push_function push(part);
+  const partfeed::Safe_function safe(part);
+  for (double w : safe.samples())
+    if (!std::isfinite(w) || w < 0) finding("F_safe has a sample that is negative or not finite");
+
+  const partfeed::Trap_design result = partfeed::design_guillotine_trap(part, push, safe);
+  if (result.status != partfeed::Trap_status::designed) {
+    if (result.message.empty()) finding("no trap, but no reason given");
+    return;
+  }
+  if (!result.verified) finding("design_guillotine_trap returned an unverified design");
+  const auto& trap = result.trap;
+  if (!(trap.width > trap.width_min && trap.width <= trap.width_max)) finding("the width lies outside its range");
+  if (!(trap.phi_min_degrees <= trap.phi_degrees && trap.phi_degrees <= trap.phi_max_degrees))
+    finding("phi lies outside its range");
+  if (!partfeed::check_guillotine_trap(part, push, trap.phi_degrees, trap.width).feeds(result.preferred))
+    finding("check_guillotine_trap rejects a trap that design_guillotine_trap returned");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > max_input_bytes) return 0;
+  try {
+    design(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const partfeed::Error&) {
+    // Parse_error, Invalid_part, Invalid_option or Limit_exceeded: documented.
+  }
+  return 0;
+}

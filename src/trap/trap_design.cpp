@@ -5,6 +5,7 @@
 // all others is taken, with the width in the middle of that lead.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -24,7 +25,14 @@ constexpr double degree = pi / 180;
 // cannot be told from a tie by the evaluation (doubles on exact structure).
 constexpr double lead_resolution = 1e-9;
 constexpr int refinement_candidates = 4;
-constexpr int golden_iterations = 22;
+// Longest part, relative to its width, whose safe widths doubles resolve
+// with room for the search's and the check's tolerances.
+constexpr double max_aspect_ratio = 1e6;
+// The shift of largest lead only seeds the choice of phi, which is then set
+// at the middle of its feeding range: a few thousandths of a degree will do.
+constexpr int golden_iterations = 12;
+// Ends of the feeding ranges, in degrees (reported to three decimals).
+constexpr double range_end_precision = 1e-4;
 
 double wrap_360(double a) {
   a = std::fmod(a, 360.0);
@@ -42,8 +50,8 @@ struct Shift_values {
 
 class Shift_search {
  public:
-  // `slack`: a bound on how far linear interpolation in the table can be
-  // from F_safe (see design_for).
+  // `slack`: a bound on how far F_safe can be from the table's linear
+  // interpolation within a step of a sample (see design_for).
   Shift_search(const Safe_function& safe, std::vector<double> alphas, std::size_t preferred, double slack)
       : safe_(safe), table_(safe.samples()), alphas_(std::move(alphas)), preferred_(preferred), slack_(slack),
         all_(alphas_.size()) {
@@ -134,10 +142,10 @@ class Shift_search {
     for (;;) {
       double next = at + step;
       if ((step > 0 && next > limit) || (step < 0 && next < limit)) next = limit;
-      if (next == at) return feeds(at, width) ? at : bisect(confirmed, at, width);
+      if (next == at) return feeds(at, width, near(at, at, width)) ? at : bisect(confirmed, at, width);
       at = next;
       if (feeds_on_table(at, width)) continue;
-      if (feeds(at, width)) {
+      if (feeds(at, width, near(at, at, width))) {
         confirmed = at;
         continue;
       }
@@ -145,20 +153,27 @@ class Shift_search {
     }
   }
 
-  // A boundary between a shift that feeds and one that does not, bisected
-  // over the orientations whose tabled safe width comes within `slack_` of
-  // the width near the bracket (no other can cross it there).
-  double bisect(double good, double bad, double width) const {
+  // The orientations other than the preferred one whose tabled safe width
+  // comes within the slack of `width` between shifts a and b (widened by a
+  // step): no other can reach the width there.
+  std::vector<std::size_t> near(double a, double b, double width) const {
     const double step = Safe_function::sample_step_degrees();
     std::vector<std::size_t> others;
     for (std::size_t j = 0; j < alphas_.size(); ++j) {
       if (j == preferred_) continue;
       double reach = 0;
-      for (double s : {std::min(good, bad) - step, good, bad, std::max(good, bad) + step})
+      for (double s : {std::min(a, b) - step, a, b, std::max(a, b) + step})
         reach = std::max(reach, from_table(alphas_[j] + s));
       if (reach >= width - slack_) others.push_back(j);
     }
-    while (std::fabs(bad - good) > 1e-6) {
+    return others;
+  }
+
+  // A boundary between a shift that feeds and one that does not, bisected
+  // over the orientations that can reach the width near the bracket.
+  double bisect(double good, double bad, double width) const {
+    const std::vector<std::size_t> others = near(good, bad, width);
+    while (std::fabs(bad - good) > range_end_precision) {
       const double middle = 0.5 * (good + bad);
       (feeds(middle, width, others) ? good : bad) = middle;
     }
@@ -184,6 +199,28 @@ class Shift_search {
 };
 
 std::string orientation_name(int index) { return "orientation " + std::to_string(index); }
+
+// The hull's width: the least distance between two parallel lines enclosing
+// it, attained with one line through a hull edge (rotating calipers).
+double hull_width(const Part& part) {
+  std::vector<std::array<double, 2>> hull;
+  for (const auto& v : part.hull())
+    hull.push_back({Rational(v.x - part.center_of_mass().x).get_d(), Rational(v.y - part.center_of_mass().y).get_d()});
+  const std::size_t n = hull.size();
+  double least = INFINITY;
+  std::size_t far = 1;
+  auto distance = [&](std::size_t i, std::size_t k) {
+    const auto& a = hull[i];
+    const auto& b = hull[(i + 1) % n];
+    const double ex = b[0] - a[0], ey = b[1] - a[1];
+    return std::fabs(ex * (hull[k][1] - a[1]) - ey * (hull[k][0] - a[0])) / std::hypot(ex, ey);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t steps = 0; steps < n && distance(i, (far + 1) % n) > distance(i, far); ++steps) far = (far + 1) % n;
+    least = std::min(least, distance(i, far));
+  }
+  return least;
+}
 
 std::vector<Trap_orientation> describe_orientations(const Push_function& push) {
   std::vector<Trap_orientation> out;
@@ -249,10 +286,28 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
 
   double scale = 0;  // the widest safe width of any orientation
   for (double w : safe.samples()) scale = std::max(scale, w);
-  // Linear interpolation between samples errs by at most about the part's
-  // radius times half a step (1/458 rad) per orientation: 1% of the widest
-  // safe width bounds it with room to spare.
-  const double interpolation_slack = 0.01 * scale;
+  // F_safe is Lipschitz with constant 2 r (r the largest distance from C to
+  // the hull, per radian): turning the part moves every support segment's
+  // reaches by at most r times the angle, and the widest gap that the down-
+  // closure of the reaches admits by at most twice that. So the table's
+  // linear interpolation errs by at most r h (h its step in radians), and
+  // within half a step of a point where F_safe is known it moves by at most
+  // r h more.
+  double radius = 0;
+  for (const auto& v : part.hull())
+    radius = std::max(radius, std::hypot(Rational(v.x - part.center_of_mass().x).get_d(),
+                                         Rational(v.y - part.center_of_mass().y).get_d()));
+  const double interpolation_slack = 2 * radius * Safe_function::sample_step_degrees() * degree;
+  // Safe widths are evaluated in doubles: a part far longer than it is
+  // wide has features that rounding at its length swamps, and neither the
+  // search nor the brute-force check could tell its orientations apart.
+  const double width = hull_width(part);
+  if (!(width * max_aspect_ratio >= part.diameter())) {
+    std::ostringstream out;
+    out << "the part is " << part.diameter() / width << " times as long as it is wide; guillotine-trap design "
+        << "evaluates safe widths in double precision and needs a ratio below " << max_aspect_ratio;
+    throw Limit_exceeded(out.str());
+  }
   std::vector<double> alphas;
   for (const auto& s : stable) alphas.push_back(alpha_of(s));
   const Shift_search search(safe, alphas, p, interpolation_slack);
@@ -278,14 +333,16 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     if (maxima.size() > refinement_candidates) maxima.resize(refinement_candidates);
     for (const auto& m : maxima) {
       // A lead this far below zero is negative near this sample too, and
-      // one this far below the best cannot overtake it.
-      if (m.second < -interpolation_slack || m.second < maxima.front().second - 2 * interpolation_slack) continue;
+      // one this far below the best cannot overtake it (each of the two
+      // safe widths in a lead errs by up to the slack).
+      if (m.second < -2 * interpolation_slack || m.second < maxima.front().second - 4 * interpolation_slack) continue;
       const double a = std::max(low, m.first - step), b = std::min(high, m.first + step);
-      // Refined against the orientations near the strongest only: this picks
-      // the shift; its lead is then evaluated against all of them.
-      double refined = search.refine(a, b, search.rivals(m.first, 0.2 * interpolation_slack));
+      // Refined against the orientations close to the strongest near the
+      // sample only: this picks the shift (and phi is then centred in its
+      // range anyway), whose lead is evaluated against all of them.
+      double refined = search.refine(a, b, search.rivals(m.first, 0.5 * interpolation_slack));
       if (open_ends) refined = std::clamp(refined, -90 + 1e-9, 90 - 1e-9);
-      candidates.push_back(search.direct(refined).lead() >= search.direct(m.first).lead() ? refined : m.first);
+      candidates.push_back(refined);
     }
     if (candidates.empty()) candidates.push_back(maxima.front().first);
   }

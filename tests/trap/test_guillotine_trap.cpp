@@ -170,3 +170,24 @@ TEST_CASE("a fork whose tines and handle rest on opposite sides of the cut gets 
     CHECK(plain_fork.design(options).reason == No_trap_reason::parallel_stable_edges);
   }
 }
+
+TEST_CASE("a part too long for its width to resolve in doubles is refused with its ratio", "[trap][design][limits]") {
+  // Found by fuzz_guillotine_trap (tests/data/fuzz_regressions/): 10^31 long,
+  // 10 wide. Its fence analysis is exact and works; safe widths are not.
+  const Rational long_side("10555555555555555555555555555555");
+  const Part part({{0, 0}, {long_side, 0}, {10, 10}, {0, 10}}, Rational_point{20, 5});
+  const Push_function push(part);
+  const Safe_function safe(part);
+  Trap_options options;
+  options.orientation = 2;
+  CHECK_THROWS_AS(design_guillotine_trap(part, push, safe, options), Limit_exceeded);
+  CHECK_THROWS_WITH(design_guillotine_trap(part, push, safe, options),
+                    Catch::Matchers::Contains("times as long as it is wide"));
+  // A long rectangle's stable edges are parallel pairs: that exact answer
+  // comes first, whatever its proportions.
+  const Rational tiny = parse_rational("1e-30");
+  const Part sliver({{0, 0}, {long_side, 0}, {long_side, tiny}, {0, tiny}});
+  const Push_function sliver_push(sliver);
+  CHECK(design_guillotine_trap(sliver, sliver_push, Safe_function(sliver)).reason ==
+        No_trap_reason::parallel_stable_edges);
+}

@@ -16,9 +16,11 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "partfeed/direction.h"
 #include "partfeed/part.h"
 
 namespace partfeed {
@@ -64,6 +66,10 @@ struct Safe_piece {
   double begin_degrees = 0;
   double end_degrees = 0;
   Safe_bound bound;
+  // Where the piece begins exactly, when that is a rational direction: the
+  // part falls over one hull vertex, then over the next, and the hull edge
+  // between them stands perpendicular to the track there. Otherwise empty.
+  std::optional<Direction> exact_begin;
 };
 
 class Safe_function {

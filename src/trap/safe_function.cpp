@@ -32,6 +32,7 @@ struct Safe_function::Impl {
   trap_detail::Star_hull star_hull;
   std::vector<trap_detail::Support_cone> cones;
   std::vector<std::array<double, 2>> hull;  // Part::hull() in the part frame
+  std::vector<Rational_point> exact_hull;    // Part::hull(), input coordinates
   std::vector<std::size_t> input_indices;
   std::size_t vertex_count = 0;
 
@@ -88,10 +89,32 @@ struct Safe_function::Impl {
     for (std::size_t k = 0; k < sample_count; ++k) samples[k] = evaluate(k * sample_step_degrees()).width;
   }
 
+  // The exact orientation between two bounds in [low, high], when the part
+  // falls (forward, or backward) over adjacent hull vertices on either side:
+  // the edge between them is then perpendicular to the track, at
+  // 90 - angle(edge) or 270 - angle(edge) degrees.
+  std::optional<Direction> exact_break(const Safe_bound& before, const Safe_bound& after, double low,
+                                       double high) const {
+    const bool falls = before.kind == Safe_bound_kind::fall_forward || before.kind == Safe_bound_kind::fall_backward;
+    if (!falls || after.kind != before.kind) return std::nullopt;
+    const std::size_t h = exact_hull.size(), i = before.hull_vertex, j = after.hull_vertex;
+    if (j != (i + 1) % h && i != (j + 1) % h) return std::nullopt;
+    const Rational_point& a = exact_hull[i];
+    const Rational_point& b = exact_hull[j];
+    const Direction edge(b.x - a.x, b.y - a.y);
+    for (const Direction& candidate : {Direction(0, 1) - edge, Direction(0, -1) - edge}) {
+      const double d = candidate.degrees();
+      // (Ties between the two vertices are kept by the first offered, to
+      // rounding: allow ten times the bisection tolerance.)
+      if (d >= low - 10 * break_tolerance_degrees && d <= high + 10 * break_tolerance_degrees) return candidate;
+    }
+    return std::nullopt;
+  }
+
   void build_pieces() {
     std::vector<Safe_bound> bounds(sample_count + 1);
     for (std::size_t k = 0; k <= sample_count; ++k) bounds[k] = evaluate(k * sample_step_degrees()).bound;
-    Safe_piece current{0, 0, bounds[0]};
+    Safe_piece current{0, 0, bounds[0], std::nullopt};
     for (std::size_t k = 0; k < sample_count; ++k) {
       double low = k * sample_step_degrees(), high = (k + 1) * sample_step_degrees();
       Safe_bound at_low = bounds[k];
@@ -105,16 +128,31 @@ struct Safe_function::Impl {
           else
             b = middle;
         }
-        current.end_degrees = b;
+        const Safe_bound after = evaluate(b).bound;
+        const std::optional<Direction> exact = exact_break(current.bound, after, a, b);
+        const double at = exact ? exact->degrees() : b;
+        current.end_degrees = at;
         pieces.push_back(current);
         low = b;
-        at_low = evaluate(b).bound;
-        current = {b, b, at_low};
+        at_low = after;
+        current = {at, at, at_low, exact};
         if (high - low <= break_tolerance_degrees) break;
       }
     }
     current.end_degrees = 180;
     pieces.push_back(current);
+    // A bound that holds at a single orientation (a tie exactly at a
+    // sample, such as two vertices level at 0 degrees) is not a piece.
+    std::vector<Safe_piece> kept;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i].end_degrees <= pieces[i].begin_degrees && i + 1 < pieces.size()) {
+        pieces[i + 1].begin_degrees = pieces[i].begin_degrees;
+        if (!pieces[i + 1].exact_begin) pieces[i + 1].exact_begin = pieces[i].exact_begin;
+        continue;
+      }
+      kept.push_back(pieces[i]);
+    }
+    pieces = std::move(kept);
   }
 };
 
@@ -125,6 +163,7 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
     const Rational dx = v.x - part.center_of_mass().x, dy = v.y - part.center_of_mass().y;
     impl_->hull.push_back({dx.get_d(), dy.get_d()});
   }
+  impl_->exact_hull = part.hull();
   impl_->input_indices = part.input_indices();
   impl_->vertex_count = part.vertices().size();
 }

@@ -122,3 +122,28 @@ TEST_CASE("the star hull of a part with its center of mass outside the part", "[
   CHECK(reaches_center);
   for (double alpha = 0; alpha < 180; alpha += 5) CHECK(safe(alpha) > 0);
 }
+
+TEST_CASE("where the part falls over one hull vertex and then the next, the break is exact", "[trap][safe]") {
+  // Seed 000's part falls (forward or backward) over a hull vertex for most
+  // orientations; each change to the next vertex happens exactly when the
+  // hull edge between them stands perpendicular to the track.
+  const Part part = data_part("seed000_example.json");
+  const Safe_function safe(part);
+  int exact = 0;
+  for (const auto& piece : safe.pieces()) {
+    if (!piece.exact_begin) continue;
+    ++exact;
+    CHECK(piece.begin_degrees == Approx(piece.exact_begin->degrees()).margin(1e-12));
+    // The rotated edge between the two vertices is vertical: find it.
+    bool perpendicular = false;
+    const auto& hull = part.hull();
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Rational_point& a = hull[i];
+      const Rational_point& b = hull[(i + 1) % hull.size()];
+      const Direction turned = Direction(b.x - a.x, b.y - a.y) + *piece.exact_begin;
+      if (turned == Direction(0, 1) || turned == Direction(0, -1)) perpendicular = true;
+    }
+    CHECK(perpendicular);
+  }
+  CHECK(exact >= 2);
+}

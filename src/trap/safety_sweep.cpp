@@ -7,31 +7,39 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace partfeed::trap_check {
 
 namespace {
 
 using Vec = std::array<double, 2>;
+using Pair = std::array<double, 2>;  // (L, R): the ends of a support segment behind and ahead of C
 
 constexpr double pi = 3.14159265358979323846;
-constexpr double edge_parameter_tolerance = 1e-12;  // rays through vertices meet the edges there
-constexpr double parallel_tolerance = 1e-14;        // |u x d| <= this * |d|: ray parallel to edge
-constexpr double vertex_direction_gap = 1e-9;       // evenly spaced directions this close to a vertex are dropped
+constexpr double vertex_direction_gap = 1e-9;       // evenly spaced lines this close to a vertex line are dropped
 constexpr double relative_length_tolerance = 1e-12; // of the part's size
 constexpr double angle_tolerance = 1e-12;           // radians
 constexpr double bisection_relative_tolerance = 1e-10;
 constexpr double refinement_min_width = 1e-11;      // radians
 constexpr int max_resolution = 10'000'000;
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
 double cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
-double norm(const Vec& a) { return std::hypot(a[0], a[1]); }
+double norm(const Vec& a) {
+  const double s = a[0] * a[0] + a[1] * a[1];
+  return s > 1e-300 && s < 1e300 ? std::sqrt(s) : std::hypot(a[0], a[1]);  // hypot only where squares over/underflow
+}
 Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1]}; }
-Vec scaled(const Vec& a, double k) { return {a[0] * k, a[1] * k}; }
 Vec neg(const Vec& a) { return {-a[0], -a[1]}; }
+Vec unit_at(double angle) { return {std::cos(angle), std::sin(angle)}; }
+bool within(const Vec& p, double radius) {  // |p| <= radius
+  return std::abs(p[0]) <= radius && std::abs(p[1]) <= radius && norm(p) <= radius;
+}
 
 void validate(const Outline& outline) {
   if (outline.vertices.size() < 3) throw std::invalid_argument("trap_check: an outline needs at least 3 vertices");
@@ -53,340 +61,833 @@ void validate(const Sweep_resolution& resolution) {
                                 std::to_string(resolution.placements));
 }
 
-// The outline turned by alpha about C (the origin): C-relative track-frame coordinates.
-std::vector<Vec> rotated(const Outline& outline, double alpha) {
-  const double c = std::cos(alpha), s = std::sin(alpha);
-  std::vector<Vec> result;
-  result.reserve(outline.vertices.size());
-  for (const Vec& v : outline.vertices) result.push_back({c * v[0] - s * v[1], s * v[0] + c * v[1]});
+// The angle reduced to (-pi, pi], the range of atan2 (with +0 for a zero y).
+double normalized(double angle) {
+  if (angle > -pi && angle <= pi) return angle;
+  double r = std::remainder(angle, 2 * pi);
+  if (r <= -pi) r += 2 * pi;
+  return r;
+}
+
+// Where the line of the ray from C in unit direction u meets the segment pq (parameter clamped to the
+// segment), measured along u. For an edge whose angular span contains u this is the ray's crossing.
+double edge_reach(const Vec& p, const Vec& q, const Vec& u) {
+  const Vec d = sub(q, p);
+  const double denominator = cross(u, d);
+  if (denominator == 0.0) return std::max(0.0, std::max(dot(p, u), dot(q, u)));
+  const double lambda = std::clamp(cross(p, u) / denominator, 0.0, 1.0);  // p + lambda d = s u
+  return std::max(0.0, dot({p[0] + lambda * d[0], p[1] + lambda * d[1]}, u));
+}
+
+// y of the segment pq at abscissa x (parameter clamped to the segment); p, q have distinct x.
+double edge_height(const Vec& p, const Vec& q, double x) {
+  const double w = std::clamp((x - p[0]) / (q[0] - p[0]), 0.0, 1.0);
+  return p[1] + w * (q[1] - p[1]);
+}
+
+// ---- Best item per elementary interval ----------------------------------------------------------
+
+struct Cover {
+  int first, last, item;  // the item spans elementary intervals first..last
+};
+
+// For each of `count` consecutive elementary intervals (angular sectors between consecutive vertex
+// directions, or slabs between consecutive vertex abscissae), the item with the largest score among those
+// that span it, -1 where none does. key(lo, hi) gives a point inside the union of intervals lo..hi and
+// score(item, key) the item's value there. Valid because the items (edges of a simple polygon) that span a
+// common range never change order inside it (they do not cross), so one comparison per node of a segment
+// tree decides for the whole node: O(covers log count) scores, whatever the overlap of the spans.
+template <class Key, class Score>
+std::vector<int> best_cover(int count, const std::vector<Cover>& covers, const Key& key, const Score& score) {
+  std::vector<int> result(std::size_t(std::max(count, 0)), -1);
+  if (count <= 0) return result;
+  int levels = 0;
+  while ((1 << levels) < count) ++levels;
+  const int size = 1 << levels;  // leaves size .. 2 size - 1; node v at depth d covers a run of 2^(levels - d)
+  std::vector<int> best(2 * std::size_t(size), -1);
+  std::vector<double> best_score(2 * std::size_t(size), 0.0);
+  const auto key_of = [&](int node) {  // not cached: cheap, and saves memory
+    int depth = 0;
+    while ((2 << depth) <= node) ++depth;
+    const int span = 1 << (levels - depth), lo = (node - (1 << depth)) * span;
+    return key(lo, std::min(lo + span, count) - 1);
+  };
+  const auto offer = [&](int node, int item) {
+    const double s = score(item, key_of(node));
+    if (best[std::size_t(node)] < 0 || s > best_score[std::size_t(node)]) {
+      best[std::size_t(node)] = item;
+      best_score[std::size_t(node)] = s;
+    }
+  };
+  for (const Cover& c : covers) {  // the canonical nodes of [first, last], bottom-up
+    for (int lo = c.first + size, hi = c.last + size + 1; lo < hi; lo >>= 1, hi >>= 1) {
+      if (lo & 1) offer(lo++, c.item);
+      if (hi & 1) offer(--hi, c.item);
+    }
+  }
+  // Top-down: each node's winner against its parent's (which spans the node's whole range too).
+  for (int node = 2; node < 2 * size; ++node) {
+    const int inherited = best[std::size_t(node / 2)];
+    if (inherited < 0) continue;
+    if (best[std::size_t(node)] < 0) {
+      best[std::size_t(node)] = inherited;  // its score is not needed: the children rescore it
+      continue;
+    }
+    const double s = score(inherited, key_of(node));
+    if (s > best_score[std::size_t(node)]) {
+      best[std::size_t(node)] = inherited;
+      best_score[std::size_t(node)] = s;
+    }
+  }
+  for (int i = 0; i < count; ++i) result[std::size_t(i)] = best[std::size_t(size + i)];
   return result;
 }
 
-double size_of(const std::vector<Vec>& points) {
-  double scale = 0.0;
-  for (const Vec& p : points) scale = std::max(scale, norm(p));
-  return scale;
-}
+// ---- Widest gap of a set of pairs -----------------------------------------------------------------
 
-// Distance from the origin (C) to the farthest boundary point of the polygon on the ray in unit
-// direction u; 0 when the ray meets the polygon nowhere (that end of the support segment is C).
-double ray_reach(const std::vector<Vec>& polygon, const Vec& u) {
-  double best = 0.0;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec& p = polygon[i];
-    const Vec d = sub(polygon[(i + 1) % n], p);
-    const double denominator = cross(u, d);
-    // Parallel edges are skipped: an edge lying on the ray has its end points caught by the
-    // neighbouring, non-parallel edges (consecutive edges of a simple polygon are not both on the ray
-    // with nothing else at their far end).
-    if (std::abs(denominator) <= parallel_tolerance * norm(d)) continue;
-    const double lambda = cross(p, u) / denominator;  // p + lambda d = s u
-    if (lambda < -edge_parameter_tolerance || lambda > 1.0 + edge_parameter_tolerance) continue;
-    const double s = cross(p, d) / denominator;
-    best = std::max(best, s);
-  }
-  return best;
-}
-
-// A sampled support direction, parametrised by its angle delta from the normal m (delta in [-pi/2, pi/2],
-// so <u, m> = cos delta >= 0): the support segment's end ahead is at distance `ahead` along m from C, the
-// end behind at distance `behind`.
-struct Direction_sample {
-  double delta;
-  double behind;  // L
-  double ahead;   // R
-};
-
-struct Frame {
-  Vec m;       // unit normal of the cut lines, pointing forward (the x axis for gap traps)
-  Vec across;  // m turned by +90 degrees
-};
-
-Direction_sample evaluate(const std::vector<Vec>& polygon, const Frame& frame, double delta, const Vec& u) {
-  const double k = std::max(0.0, dot(u, frame.m));
-  return {delta, ray_reach(polygon, neg(u)) * k, ray_reach(polygon, u) * k};
-}
-
-Vec direction_at(const Frame& frame, double delta) {
-  if (delta <= -pi / 2) return neg(frame.across);
-  if (delta >= pi / 2) return frame.across;
-  const double c = std::cos(delta), s = std::sin(delta);
-  return {c * frame.m[0] + s * frame.across[0], c * frame.m[1] + s * frame.across[1]};
-}
-
-// Evenly spaced directions over the half turn around m, plus the direction of every vertex (or of its
-// antipode, whichever points forward), sorted by angle. No vertex direction lies strictly between two
-// consecutive samples.
-std::vector<Direction_sample> sample_directions(const std::vector<Vec>& polygon, const Frame& frame,
-                                                int directions) {
-  const double scale = size_of(polygon);
-  std::vector<std::pair<double, Vec>> events;
-  for (const Vec& p : polygon) {
-    const double r = norm(p);
-    if (r <= relative_length_tolerance * scale) continue;  // a vertex at C has no direction
-    Vec u = scaled(p, 1.0 / r);
-    if (dot(u, frame.m) < 0.0) u = neg(u);
-    events.emplace_back(std::atan2(dot(u, frame.across), dot(u, frame.m)), u);
-  }
-  std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<double> event_angles;
-  for (const auto& e : events) event_angles.push_back(e.first);
-
-  std::vector<std::pair<double, Vec>> all = events;
-  for (int k = 0; k <= directions; ++k) {
-    const double delta = k == 0 ? -pi / 2 : (k == directions ? pi / 2 : pi * (double(k) / directions - 0.5));
-    const auto it = std::lower_bound(event_angles.begin(), event_angles.end(), delta);
-    const bool near_event = (it != event_angles.end() && *it - delta < vertex_direction_gap) ||
-                            (it != event_angles.begin() && delta - *(it - 1) < vertex_direction_gap);
-    if (!near_event) all.emplace_back(delta, direction_at(frame, delta));
-  }
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-
-  std::vector<Direction_sample> samples;
-  samples.reserve(all.size());
-  for (const auto& [delta, u] : all) samples.push_back(evaluate(polygon, frame, delta, u));
-  return samples;
-}
-
-// ---- Physical rule ------------------------------------------------------------
-
-// Is the origin in the convex hull of the points? By the largest angular gap around the origin (the
-// origin is outside iff all points lie in an open half-plane, i.e. some gap exceeds pi).
-bool origin_in_hull(const std::vector<Vec>& points, double length_tolerance) {
-  std::vector<double> angles;
-  angles.reserve(points.size());
-  for (const Vec& p : points) {
-    if (norm(p) <= length_tolerance) return true;
-    angles.push_back(std::atan2(p[1], p[0]));
-  }
-  if (angles.size() < 2) return false;
-  std::sort(angles.begin(), angles.end());
-  double largest_gap = 2 * pi - (angles.back() - angles.front());
-  for (std::size_t i = 0; i + 1 < angles.size(); ++i) largest_gap = std::max(largest_gap, angles[i + 1] - angles[i]);
-  return largest_gap <= pi + angle_tolerance;
-}
-
-// Appends the vertices with <p, m> <= level and the points where edges cross <p, m> = level (side = -1),
-// or the vertices with <p, m> >= level and the same crossings (side = +1): the points whose convex hull is
-// that of the polygon clipped to the half-plane.
-void clip_points(const std::vector<Vec>& polygon, const Vec& m, double level, int side, std::vector<Vec>& out) {
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec& p = polygon[i];
-    const double xp = dot(p, m) - level;
-    if ((side < 0 && xp <= 0.0) || (side > 0 && xp >= 0.0)) out.push_back(p);
-    const Vec& q = polygon[(i + 1) % n];
-    const double xq = dot(q, m) - level;
-    if ((xp < 0.0 && xq > 0.0) || (xp > 0.0 && xq < 0.0)) {
-      const double w = xp / (xp - xq);
-      out.push_back({p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1])});
-    }
-  }
-}
-
-// Axis-aligned physical test used by sweep_safe_width: the near cut line at x = -t, the far one at x = s
-// (C at the origin). The hull of A (x <= -t) and B (x >= s) meets the line x = 0 in the interval of the
-// crossings of segments ab; segment ab passes above (below) C iff sigma_a + sigma_b >= 0 (<= 0), with
-// sigma_a = atan2(a_y, -a_x), sigma_b = atan2(b_y, b_x) the elevations seen from C.
-bool physical_safe_axis(const std::vector<Vec>& polygon, double t, double s, double length_tolerance) {
-  std::vector<Vec> behind, ahead;
-  clip_points(polygon, {1.0, 0.0}, -t, -1, behind);
-  clip_points(polygon, {1.0, 0.0}, s, +1, ahead);
-  if (behind.empty() || ahead.empty()) return false;
-  double max_a = -pi, min_a = pi, max_b = -pi, min_b = pi;
-  for (const Vec& a : behind) {
-    if (norm(a) <= length_tolerance) return true;
-    const double sigma = std::atan2(a[1], -a[0]);
-    max_a = std::max(max_a, sigma);
-    min_a = std::min(min_a, sigma);
-  }
-  for (const Vec& b : ahead) {
-    if (norm(b) <= length_tolerance) return true;
-    const double sigma = std::atan2(b[1], b[0]);
-    max_b = std::max(max_b, sigma);
-    min_b = std::min(min_b, sigma);
-  }
-  return max_a + max_b >= -angle_tolerance && min_a + min_b <= angle_tolerance;
-}
-
-Width_bounds physical_width(const std::vector<Vec>& polygon, int placements) {
-  const double scale = size_of(polygon);
-  const double tolerance = relative_length_tolerance * scale;
-  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
-  for (const Vec& p : polygon) {
-    min_x = std::min(min_x, p[0]);
-    max_x = std::max(max_x, p[0]);
-  }
-  const double behind_extent = -min_x, ahead_extent = max_x;
-  if (!(behind_extent > 0.0) || !(ahead_extent > 0.0)) return {0.0, 0.0};  // falls at once
-
-  std::vector<double> ts;
-  for (int k = 0; k <= placements; ++k) ts.push_back(k == placements ? behind_extent : behind_extent * k / placements);
-  for (const Vec& p : polygon)
-    if (p[0] < 0.0) ts.push_back(-p[0]);
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-
-  std::vector<std::array<double, 2>> lower_pairs, upper_pairs;
-  double previous_high = ahead_extent;  // S(t) <= extent ahead
-  for (std::size_t k = 0; k < ts.size(); ++k) {
-    const double t = ts[k];
-    double low, high;
-    if (!physical_safe_axis(polygon, t, 0.0, tolerance)) {
-      low = high = 0.0;  // unsafe for every gap at this t and beyond: neutral pair
-    } else if (physical_safe_axis(polygon, t, ahead_extent, tolerance)) {
-      low = high = ahead_extent;
-    } else {
-      low = 0.0;
-      high = ahead_extent;
-      for (int i = 0; i < 200 && high - low > bisection_relative_tolerance * scale; ++i) {
-        const double mid = 0.5 * (low + high);
-        (physical_safe_axis(polygon, t, mid, tolerance) ? low : high) = mid;
-      }
-    }
-    lower_pairs.push_back({t, low});
-    if (k > 0) upper_pairs.push_back({t, previous_high});
-    previous_high = high;
-  }
-  return {widest_gap_of_pairs(lower_pairs), widest_gap_of_pairs(upper_pairs)};
-}
-
-// ---- Support-segment rule -------------------------------------------------------
-
-Width_bounds support_width(const std::vector<Vec>& polygon, int directions) {
-  const Frame frame{{1.0, 0.0}, {0.0, 1.0}};
-  const std::vector<Direction_sample> samples = sample_directions(polygon, frame, directions);
-  std::vector<std::array<double, 2>> lower_pairs, upper_pairs;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    lower_pairs.push_back({samples[i].behind, samples[i].ahead});
-    if (i + 1 < samples.size())
-      upper_pairs.push_back({std::max(samples[i].behind, samples[i + 1].behind),
-                             std::max(samples[i].ahead, samples[i + 1].ahead)});
-  }
-  return {widest_gap_of_pairs(lower_pairs), widest_gap_of_pairs(upper_pairs)};
-}
-
-// Is some support segment active: an end at least `need_behind` behind C and the other at least
-// `need_ahead` ahead (along m)? Samples first, then bisection inside every pair of consecutive samples
-// whose corner is active (between samples each end moves monotonically along one edge).
-bool support_active(const std::vector<Vec>& polygon, const Frame& frame, const std::vector<Direction_sample>& samples,
-                    double need_behind, double need_ahead, double tolerance) {
-  const auto active = [&](double behind, double ahead) {
-    return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
-  };
-  for (const Direction_sample& s : samples)
-    if (active(s.behind, s.ahead)) return true;
-  struct Interval {
-    Direction_sample a, b;
-  };
-  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
-    const Direction_sample& a = samples[i];
-    const Direction_sample& b = samples[i + 1];
-    if (!active(std::max(a.behind, b.behind), std::max(a.ahead, b.ahead))) continue;
-    std::vector<Interval> stack{{a, b}};
-    int evaluations = 0;
-    while (!stack.empty() && evaluations < 4000) {
-      const Interval piece = stack.back();
-      stack.pop_back();
-      if (piece.b.delta - piece.a.delta < refinement_min_width) continue;
-      const double delta = 0.5 * (piece.a.delta + piece.b.delta);
-      const Direction_sample mid = evaluate(polygon, frame, delta, direction_at(frame, delta));
-      ++evaluations;
-      if (active(mid.behind, mid.ahead)) return true;
-      if (active(std::max(piece.a.behind, mid.behind), std::max(piece.a.ahead, mid.ahead)))
-        stack.push_back({piece.a, mid});
-      if (active(std::max(mid.behind, piece.b.behind), std::max(mid.ahead, piece.b.ahead)))
-        stack.push_back({mid, piece.b});
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
-double widest_gap_of_pairs(std::vector<std::array<double, 2>> pairs) {
+double widest_gap_in_place(std::vector<Pair>& pairs) {
   if (pairs.empty()) return 0.0;
+  double largest = 0.0;
   for (auto& p : pairs) {
     p[0] = std::max(0.0, p[0]);
     p[1] = std::max(0.0, p[1]);
+    largest = std::max(largest, p[0]);
   }
-  std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
-  std::vector<double> suffix_max(pairs.size() + 1, 0.0);
-  for (std::size_t i = pairs.size(); i-- > 0;) suffix_max[i] = std::max(suffix_max[i + 1], pairs[i][1]);
+  if (pairs.size() > 64 && largest > 0.0) {
+    // Drop dominated pairs in O(size) before sorting: bucket by L (a higher bucket means a strictly larger
+    // L); a pair whose R is matched in a higher bucket is dominated, and so is a pair with R = 0 -- neither
+    // changes the down-closure's widest gap (pairs with R = 0 add only s = 0).
+    const std::size_t buckets = pairs.size();
+    const auto bucket = [&](double l) { return std::min(buckets - 1, std::size_t(l / largest * double(buckets))); };
+    std::vector<double> above(buckets, 0.0);  // max R per bucket, then max R over the buckets above
+    for (const Pair& p : pairs) {
+      double& r = above[bucket(p[0])];
+      r = std::max(r, p[1]);
+    }
+    double running = 0.0;
+    for (std::size_t b = buckets; b-- > 0;) {
+      const double here = above[b];
+      above[b] = running;
+      running = std::max(running, here);
+    }
+    std::size_t kept = 0;
+    for (const Pair& p : pairs)
+      if (p[1] > above[bucket(p[0])]) pairs[kept++] = p;
+    if (kept == 0) return 0.0;
+    pairs.resize(kept);
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a[0] < b[0]; });
+  double suffix_max = 0.0;  // max R over the pairs from the current group on
   double best = pairs.back()[0];  // x just beyond the largest L: nothing is safe there
-  double previous_level = 0.0;
-  std::size_t i = 0;
-  while (i < pairs.size()) {
-    const double level = pairs[i][0];
-    // On (previous_level, level] the largest R with L >= x is suffix_max[i]; the infimum of x + M(x)
-    // there is approached at x -> previous_level.
-    best = std::min(best, previous_level + suffix_max[i]);
-    while (i < pairs.size() && pairs[i][0] == level) ++i;
-    previous_level = level;
+  // Walk the groups of equal L from the largest down: on (previous level, level] the largest R with L >= x
+  // is the suffix max from this group on; the infimum of x + M(x) there is approached at the previous level.
+  std::size_t end = pairs.size();
+  while (end > 0) {
+    const double level = pairs[end - 1][0];
+    std::size_t begin = end;
+    while (begin > 0 && pairs[begin - 1][0] == level) suffix_max = std::max(suffix_max, pairs[--begin][1]);
+    const double previous_level = begin > 0 ? pairs[begin - 1][0] : 0.0;
+    best = std::min(best, previous_level + suffix_max);
+    end = begin;
   }
   return best;
 }
 
-Width_bounds sweep_safe_width(const Outline& outline, double alpha_radians, Safety_rule rule,
-                              const Sweep_resolution& resolution) {
-  validate(outline);
-  validate(resolution);
-  if (!std::isfinite(alpha_radians)) throw std::invalid_argument("trap_check: alpha must be finite");
-  const std::vector<Vec> polygon = rotated(outline, alpha_radians);
-  const Width_bounds raw = rule == Safety_rule::support_segment ? support_width(polygon, resolution.directions)
-                                                                 : physical_width(polygon, resolution.placements);
-  const double pad = relative_length_tolerance * size_of(polygon);
-  return {std::max(0.0, raw.lower - pad), raw.upper + pad};
+// The (L, R) pair of a line through C whose forward unit vector u has reach `ahead` (on u's side) and
+// `behind` (on the other), measured along the unit normal m (k = <u, m>): whichever end lies ahead.
+Pair line_pair(double ahead, double behind, double k) {
+  const double x_forward = ahead * k, x_backward = -behind * k;
+  return {std::max(0.0, -std::min(x_forward, x_backward)), std::max(0.0, std::max(x_forward, x_backward))};
 }
 
-bool sweep_passes_trap(const Outline& outline, double alpha_radians, double phi_radians, double width,
-                       Safety_rule rule, const Sweep_resolution& resolution) {
+// ---- Physical rule: one orientation's profile along the cut normal -----------------------------
+
+// Elevations seen from C are kept as slopes (monotone in the angle): y / run, run = -x behind C and x ahead
+// (run >= 0); +-infinity on the line x = 0. C itself is caught by the tolerance test first.
+double slope(double y, double run) {
+  if (run > 0.0) return y / run;
+  return y > 0.0 ? infinity : (y < 0.0 ? -infinity : 0.0);
+}
+
+// What the physical test needs of one side: P n {x <= -t} (behind) or P n {x >= s} (ahead).
+struct Side {
+  bool present = false;          // P meets the half-plane
+  bool near_c = false;           // a clipped point within the tolerance of C
+  double high = -infinity, low = infinity;  // extreme elevation slopes of the clipped points
+};
+
+// Is C in the hull of A (behind) u B (ahead)? The hull meets the line x = 0 in the interval of the crossings
+// of segments ab; segment ab passes above (below) C iff sigma_a + sigma_b >= 0 (<= 0), sigma the elevations
+// seen from C (from -x behind, from +x ahead).
+bool hull_contains_c(const Side& behind, const Side& ahead) {
+  if (!behind.present || !ahead.present) return false;
+  if (behind.near_c || ahead.near_c) return true;
+  return std::atan(behind.high) + std::atan(ahead.high) >= -angle_tolerance &&
+         std::atan(behind.low) + std::atan(ahead.low) <= angle_tolerance;
+}
+
+// Adds the line's highest and lowest points of P, at abscissa x (run = |x|), to a side.
+void add_cut_points(Side& side, double x, double top, double bottom, double tolerance) {
+  const double run = std::abs(x);
+  side.high = std::max(side.high, slope(top, run));
+  side.low = std::min(side.low, slope(bottom, run));
+  side.near_c = side.near_c || within({x, top}, tolerance) || within({x, bottom}, tolerance);
+}
+
+// The polygon in the frame (m, across) (m a part-frame unit vector; C at the origin), ready for the physical
+// test at any cut lines x = -t (behind C) and x = s (ahead): the extreme vertex slopes on either side (prefix /
+// suffix over the vertices sorted by x) and the highest and lowest boundary points on any line x = const (the
+// topmost and bottommost edge per slab between consecutive vertex abscissae). O(n log n), then O(log n) per
+// side.
+class Profile {
+ public:
+  Profile(const std::vector<Vec>& vertices, const Vec& m, double tolerance) : tolerance_(tolerance) {
+    const Vec across{-m[1], m[0]};
+    const std::size_t n = vertices.size();
+    points_.resize(n);
+    std::vector<std::pair<double, int>> order(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      points_[i] = {dot(vertices[i], m), dot(vertices[i], across)};
+      order[i] = {points_[i][0], int(i)};
+      if (within(points_[i], tolerance_)) {
+        near_min_x_ = std::min(near_min_x_, points_[i][0]);
+        near_max_x_ = std::max(near_max_x_, points_[i][0]);
+      }
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<int> index(n);
+    for (std::vector<double>* v : {&xs_, &top_vertex_, &bottom_vertex_, &behind_high_, &behind_low_, &ahead_high_,
+                                   &ahead_low_})
+      v->reserve(n);
+    for (const auto& [x, i] : order) {
+      const Vec& p = points_[std::size_t(i)];
+      if (xs_.empty() || x != xs_.back()) {
+        xs_.push_back(x);
+        top_vertex_.push_back(p[1]);
+        bottom_vertex_.push_back(p[1]);
+        behind_high_.push_back(-infinity);
+        behind_low_.push_back(infinity);
+        ahead_high_.push_back(-infinity);
+        ahead_low_.push_back(infinity);
+      }
+      const std::size_t j = xs_.size() - 1;
+      index[std::size_t(i)] = int(j);
+      top_vertex_[j] = std::max(top_vertex_[j], p[1]);
+      bottom_vertex_[j] = std::min(bottom_vertex_[j], p[1]);
+      if (p[0] <= 0.0) {
+        const double e = slope(p[1], -p[0]);
+        behind_high_[j] = std::max(behind_high_[j], e);
+        behind_low_[j] = std::min(behind_low_[j], e);
+      }
+      if (p[0] >= 0.0) {
+        const double e = slope(p[1], p[0]);
+        ahead_high_[j] = std::max(ahead_high_[j], e);
+        ahead_low_[j] = std::min(ahead_low_[j], e);
+      }
+    }
+    const std::size_t k = xs_.size();
+    for (std::size_t j = 1; j < k; ++j) {  // prefix extremes behind, suffix extremes ahead
+      behind_high_[j] = std::max(behind_high_[j], behind_high_[j - 1]);
+      behind_low_[j] = std::min(behind_low_[j], behind_low_[j - 1]);
+      ahead_high_[k - 1 - j] = std::max(ahead_high_[k - 1 - j], ahead_high_[k - j]);
+      ahead_low_[k - 1 - j] = std::min(ahead_low_[k - 1 - j], ahead_low_[k - j]);
+    }
+    std::vector<Cover> covers;
+    covers.reserve(n);
+    for (std::size_t e = 0; e < n; ++e) {
+      const int a = index[e], b = index[(e + 1) % n];
+      if (a != b) covers.push_back({std::min(a, b), std::max(a, b) - 1, int(e)});  // vertical edges: at vertices
+    }
+    const auto key = [&](int lo, int hi) { return 0.5 * (xs_[std::size_t(lo)] + xs_[std::size_t(hi) + 1]); };
+    top_ = best_cover(int(k) - 1, covers, key, [&](int e, double x) { return height(e, x); });
+    bottom_ = best_cover(int(k) - 1, covers, key, [&](int e, double x) { return -height(e, x); });
+  }
+
+  double min_x() const { return xs_.front(); }
+  double max_x() const { return xs_.back(); }
+  const std::vector<double>& abscissae() const { return xs_; }
+
+  // P n {x <= -t}, t >= 0.
+  Side behind(double t) const {
+    Side side;
+    const double x = -t;
+    if (!(x >= xs_.front())) return side;
+    side.present = true;
+    const std::size_t j = std::size_t(std::upper_bound(xs_.begin(), xs_.end(), x) - xs_.begin()) - 1;
+    side.high = behind_high_[j];
+    side.low = behind_low_[j];
+    side.near_c = near_min_x_ <= x;
+    double top, bottom;
+    if (vertical_extent(x, top, bottom)) add_cut_points(side, x, top, bottom, tolerance_);
+    return side;
+  }
+
+  // P n {x >= s}, s >= 0.
+  Side ahead(double s) const {
+    Side side;
+    if (!(s <= xs_.back())) return side;
+    side.present = true;
+    const std::size_t j = std::size_t(std::lower_bound(xs_.begin(), xs_.end(), s) - xs_.begin());
+    side.high = ahead_high_[j];
+    side.low = ahead_low_[j];
+    side.near_c = near_max_x_ >= s;
+    double top, bottom;
+    if (vertical_extent(s, top, bottom)) add_cut_points(side, s, top, bottom, tolerance_);
+    return side;
+  }
+
+ private:
+  double height(int e, double x) const {
+    return edge_height(points_[std::size_t(e)], points_[(std::size_t(e) + 1) % points_.size()], x);
+  }
+
+  // Highest and lowest points of P on the line at abscissa x; false if the line misses P.
+  bool vertical_extent(double x, double& top, double& bottom) const {
+    if (x < xs_.front() || x > xs_.back()) return false;
+    const std::size_t j = std::size_t(std::upper_bound(xs_.begin(), xs_.end(), x) - xs_.begin()) - 1;
+    const std::size_t slabs = xs_.size() - 1;
+    top = -infinity;
+    bottom = infinity;
+    const auto add_slab = [&](std::size_t slab) {
+      if (top_[slab] >= 0) top = std::max(top, height(top_[slab], x));
+      if (bottom_[slab] >= 0) bottom = std::min(bottom, height(bottom_[slab], x));
+    };
+    if (xs_[j] == x) {  // on a vertex abscissa: its vertices and the slabs on either side
+      top = top_vertex_[j];
+      bottom = bottom_vertex_[j];
+      if (j > 0) add_slab(j - 1);
+      if (j < slabs) add_slab(j);
+    } else {
+      add_slab(j);
+    }
+    return top >= bottom;
+  }
+
+  double tolerance_;
+  std::vector<Vec> points_;
+  std::vector<double> xs_;  // distinct vertex abscissae, ascending
+  std::vector<double> top_vertex_, bottom_vertex_;
+  std::vector<double> behind_high_, behind_low_, ahead_high_, ahead_low_;  // slopes
+  std::vector<int> top_, bottom_;  // per slab (xs_[j], xs_[j + 1])
+  double near_min_x_ = infinity, near_max_x_ = -infinity;
+};
+
+// The same test at a fixed ascending list of distinct cut abscissae (those of one passes_trap call), without
+// sorting the vertices: each vertex is filed under the nearest cut on its side, each edge into a segment tree
+// over the cuts it spans. O(n log Q) for Q cuts, then O(1) per side.
+class Cut_profile {
+  // lower_bound / upper_bound in the cuts, started from a linear estimate (the cuts are nearly evenly spaced).
+  std::size_t estimate(double x) const {
+    const double e = (x - cuts_.front()) * inverse_step_;
+    return e <= 0.0 ? 0 : (e >= double(cuts_.size()) ? cuts_.size() : std::size_t(e));
+  }
+  std::size_t first_at_least(double x) const {
+    std::size_t j = estimate(x);
+    while (j > 0 && cuts_[j - 1] >= x) --j;
+    while (j < cuts_.size() && cuts_[j] < x) ++j;
+    return j;
+  }
+  std::size_t first_above(double x) const {
+    std::size_t j = estimate(x);
+    while (j > 0 && cuts_[j - 1] > x) --j;
+    while (j < cuts_.size() && cuts_[j] <= x) ++j;
+    return j;
+  }
+
+ public:
+  Cut_profile(const std::vector<Vec>& vertices, const Vec& m, const std::vector<double>& cuts, double tolerance)
+      : cuts_(cuts), tolerance_(tolerance) {
+    const Vec across{-m[1], m[0]};
+    const std::size_t n = vertices.size(), q = cuts.size();
+    const double range = cuts.back() - cuts.front();
+    inverse_step_ = q > 1 && range > 0.0 ? double(q - 1) / range : 0.0;
+    std::vector<Vec> points(n);
+    behind_high_.assign(q, -infinity);
+    behind_low_.assign(q, infinity);
+    ahead_high_.assign(q, -infinity);
+    ahead_low_.assign(q, infinity);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec p{dot(vertices[i], m), dot(vertices[i], across)};
+      points[i] = p;
+      min_x_ = std::min(min_x_, p[0]);
+      max_x_ = std::max(max_x_, p[0]);
+      if (within(p, tolerance_)) {
+        near_min_x_ = std::min(near_min_x_, p[0]);
+        near_max_x_ = std::max(near_max_x_, p[0]);
+      }
+      if (p[0] <= 0.0) {  // behind every cut at or beyond it: filed under the first cut >= x
+        const std::size_t j = first_at_least(p[0]);
+        if (j < q) {
+          const double e = slope(p[1], -p[0]);
+          behind_high_[j] = std::max(behind_high_[j], e);
+          behind_low_[j] = std::min(behind_low_[j], e);
+        }
+      }
+      if (p[0] >= 0.0) {  // ahead of every cut at or before it: filed under the last cut <= x
+        const std::size_t j = first_above(p[0]);
+        if (j > 0) {
+          const double e = slope(p[1], p[0]);
+          ahead_high_[j - 1] = std::max(ahead_high_[j - 1], e);
+          ahead_low_[j - 1] = std::min(ahead_low_[j - 1], e);
+        }
+      }
+    }
+    for (std::size_t j = 1; j < q; ++j) {
+      behind_high_[j] = std::max(behind_high_[j], behind_high_[j - 1]);
+      behind_low_[j] = std::min(behind_low_[j], behind_low_[j - 1]);
+      ahead_high_[q - 1 - j] = std::max(ahead_high_[q - 1 - j], ahead_high_[q - j]);
+      ahead_low_[q - 1 - j] = std::min(ahead_low_[q - 1 - j], ahead_low_[q - j]);
+    }
+    std::vector<Cover> covers;
+    for (std::size_t e = 0; e < n; ++e) {
+      const Vec& a = points[e];
+      const Vec& b = points[(e + 1) % n];
+      if (a[0] == b[0]) continue;  // vertical: its points on the cut are caught by its neighbours' end points
+      const int first = int(first_at_least(std::min(a[0], b[0])));
+      const int last = int(first_above(std::max(a[0], b[0]))) - 1;
+      if (first <= last) covers.push_back({first, last, int(e)});
+    }
+    const auto height = [&](int e, double x) {
+      return edge_height(points[std::size_t(e)], points[(std::size_t(e) + 1) % n], x);
+    };
+    // Inside a node's run of cuts both compared edges span every cut: compare strictly between the outer ones.
+    const auto key = [&](int lo, int hi) { return lo == hi ? cuts[std::size_t(lo)] : 0.5 * (cuts[std::size_t(lo)] + cuts[std::size_t(hi)]); };
+    const std::vector<int> top = best_cover(int(q), covers, key, height);
+    const std::vector<int> bottom = best_cover(int(q), covers, key, [&](int e, double x) { return -height(e, x); });
+    top_.assign(q, -infinity);
+    bottom_.assign(q, infinity);
+    for (std::size_t j = 0; j < q; ++j) {
+      if (top[j] >= 0) top_[j] = height(top[j], cuts[j]);
+      if (bottom[j] >= 0) bottom_[j] = height(bottom[j], cuts[j]);
+    }
+  }
+
+  // P n {x <= cuts[j]}, cuts[j] <= 0.
+  Side behind(std::size_t j) const {
+    Side side;
+    const double x = cuts_[j];
+    if (!(x >= min_x_)) return side;
+    side.present = true;
+    side.high = behind_high_[j];
+    side.low = behind_low_[j];
+    side.near_c = near_min_x_ <= x;
+    if (top_[j] >= bottom_[j]) add_cut_points(side, x, top_[j], bottom_[j], tolerance_);
+    return side;
+  }
+
+  // P n {x >= cuts[j]}, cuts[j] >= 0.
+  Side ahead(std::size_t j) const {
+    Side side;
+    const double x = cuts_[j];
+    if (!(x <= max_x_)) return side;
+    side.present = true;
+    side.high = ahead_high_[j];
+    side.low = ahead_low_[j];
+    side.near_c = near_max_x_ >= x;
+    if (top_[j] >= bottom_[j]) add_cut_points(side, x, top_[j], bottom_[j], tolerance_);
+    return side;
+  }
+
+ private:
+  const std::vector<double>& cuts_;
+  double tolerance_;
+  double inverse_step_ = 0.0;
+  double min_x_ = infinity, max_x_ = -infinity;
+  double near_min_x_ = infinity, near_max_x_ = -infinity;
+  std::vector<double> behind_high_, behind_low_, ahead_high_, ahead_low_;  // slopes
+  std::vector<double> top_, bottom_;  // highest / lowest point of P on each cut line
+};
+
+}  // namespace
+
+// ---- Sweep_model: the radial function and the sampled lines, in the part frame -------------------
+
+Sweep_model::Sweep_model(const Outline& outline, const Sweep_resolution& resolution)
+    : vertices_(outline.vertices), resolution_(resolution) {
   validate(outline);
   validate(resolution);
+  const std::size_t n = vertices_.size();
+  scale_ = 0.0;
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) scale_ = std::max(scale_, radius[i] = norm(vertices_[i]));
+
+  // Distinct vertex directions (every vertex other than C itself), ascending in (-pi, pi].
+  std::vector<std::pair<double, int>> directions;
+  directions.reserve(n);
+  angles_.reserve(n);
+  units_.reserve(n);
+  vertex_reach_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec& v = vertices_[i];
+    if (v[0] == 0.0 && v[1] == 0.0) continue;
+    directions.emplace_back(std::atan2(v[1] + 0.0, v[0]), int(i));
+  }
+  std::sort(directions.begin(), directions.end());
+  std::vector<int> direction_of(n, -1);
+  for (const auto& [angle, i] : directions) {
+    if (angles_.empty() || angle != angles_.back()) {
+      angles_.push_back(angle);
+      const Vec& v = vertices_[std::size_t(i)];
+      const double r = radius[std::size_t(i)];
+      units_.push_back({v[0] / r, v[1] / r});
+      vertex_reach_.push_back(0.0);
+    }
+    direction_of[std::size_t(i)] = int(angles_.size()) - 1;
+    vertex_reach_.back() = std::max(vertex_reach_.back(), radius[std::size_t(i)]);
+  }
+  const int m = int(angles_.size());
+
+  // Every edge spans the sectors between its end points' directions (counter-clockwise from the end with the
+  // smaller angle as seen from C, by the sign of the cross product); radial edges span none: their points on
+  // the ray are caught at its vertices.
+  std::vector<Cover> covers;
+  covers.reserve(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    const Vec& p = vertices_[e];
+    const Vec& q = vertices_[(e + 1) % n];
+    const int ip = direction_of[e], iq = direction_of[(e + 1) % n];
+    if (ip < 0 || iq < 0 || ip == iq) continue;
+    const double turn = cross(p, q);
+    if (turn == 0.0) continue;
+    const int a = turn > 0.0 ? ip : iq, b = turn > 0.0 ? iq : ip;  // counter-clockwise from a to b
+    double extent = angles_[std::size_t(b)] - angles_[std::size_t(a)];
+    if (extent < 0.0) extent += 2 * pi;
+    if (extent > 1.5 * pi) continue;  // rounding contradicts the cross product: a (nearly) radial edge
+    if (a < b) {
+      covers.push_back({a, b - 1, int(e)});
+    } else {
+      covers.push_back({a, m - 1, int(e)});
+      if (b > 0) covers.push_back({0, b - 1, int(e)});
+    }
+  }
+  const auto sector_end = [&](int i) { return i < m ? angles_[std::size_t(i)] : angles_[0] + 2 * pi; };
+  // A direction inside the sectors lo..hi: the bisector of their end directions.
+  const auto inside = [&](int lo, int hi) {
+    const double a = angles_[std::size_t(lo)], b = sector_end(hi + 1);
+    if (b - a < 3.0) {  // well below pi: the sum of the end unit vectors, normalized
+      const Vec& ua = units_[std::size_t(lo)];
+      const Vec& ub = units_[std::size_t((hi + 1) % m)];
+      const Vec sum{ua[0] + ub[0], ua[1] + ub[1]};
+      const double r = norm(sum);
+      return Vec{sum[0] / r, sum[1] / r};
+    }
+    return unit_at(0.5 * (a + b));
+  };
+  sector_edge_ = best_cover(
+      m, covers, inside,
+      [&](int e, const Vec& u) { return edge_reach(vertices_[std::size_t(e)], vertices_[(std::size_t(e) + 1) % n], u); });
+  // On a vertex direction: the farther of the one-sided limits (and the vertices on that ray).
+  for (int i = 0; i < m; ++i) {
+    const Vec& u = units_[std::size_t(i)];
+    vertex_reach_[std::size_t(i)] = std::max(
+        {vertex_reach_[std::size_t(i)], sector_reach((i + m - 1) % m, u), sector_reach(i, u)});
+  }
+
+  // Sampled lines: one through every vertex direction (exact on the vertex's side), and `directions` evenly
+  // spaced ones per half turn, those within vertex_direction_gap of a vertex line dropped. The vertex lines
+  // come in two ascending runs (directions in (-pi, 0) and = pi, turned by pi; directions in [0, pi)),
+  // merged; the reaches on the other side are found by monotone cursors over the sorted directions.
+  const int zero = int(std::lower_bound(angles_.begin(), angles_.end(), 0.0) - angles_.begin());
+  const bool at_pi = angles_.back() == pi;
+  const int upper_end = at_pi ? m - 1 : m;
+  const auto psi_of = [&](int i) {
+    const double theta = angles_[std::size_t(i)];
+    return theta >= 0.0 && theta < pi ? theta : (theta < 0.0 ? theta + pi : 0.0);
+  };
+  std::vector<int> vertex_order;  // direction indices by the angle of their line
+  vertex_order.reserve(std::size_t(m));
+  {
+    int lower = 0, upper = zero;
+    if (at_pi) vertex_order.push_back(m - 1);  // the line at angle 0
+    while (lower < zero || upper < upper_end) {
+      const bool take_lower = upper >= upper_end || (lower < zero && psi_of(lower) < psi_of(upper));
+      vertex_order.push_back(take_lower ? lower++ : upper++);
+    }
+  }
+  const auto vertex_line = [&](int i) {
+    const double theta = angles_[std::size_t(i)];
+    const Vec& u = units_[std::size_t(i)];
+    if (theta >= 0.0 && theta < pi) return Line{theta, u, vertex_reach_[std::size_t(i)], -1.0};
+    return Line{psi_of(i), neg(u), -1.0, vertex_reach_[std::size_t(i)]};
+  };
+  const auto line_gap = [](double a, double b) {  // angle between two lines (mod pi)
+    const double d = std::fmod(std::abs(a - b), pi);
+    return std::min(d, pi - d);
+  };
+  lines_.reserve(vertex_order.size() + std::size_t(resolution_.directions));
+  std::size_t next_vertex = 0;
+  for (int k = 0; k < resolution_.directions; ++k) {
+    const double psi = pi * k / resolution_.directions;
+    while (next_vertex < vertex_order.size() && psi_of(vertex_order[next_vertex]) < psi)
+      lines_.push_back(vertex_line(vertex_order[next_vertex++]));
+    bool near_vertex = false;
+    for (const std::size_t j : {next_vertex, next_vertex - 1, std::size_t(0), vertex_order.size() - 1})
+      if (j < vertex_order.size()) near_vertex = near_vertex || line_gap(psi, psi_of(vertex_order[j])) < vertex_direction_gap;
+    if (!near_vertex) lines_.push_back({psi, unit_at(psi), -1.0, -1.0});
+  }
+  while (next_vertex < vertex_order.size()) lines_.push_back(vertex_line(vertex_order[next_vertex++]));
+  // Forward directions psi ascend in [0, pi], backward ones psi - pi in [-pi, 0].
+  std::size_t forward_cursor = 0, backward_cursor = 0;
+  for (Line& line : lines_) {
+    if (line.ahead < 0.0) line.ahead = reach_from(line.psi, line.u, forward_cursor);
+    if (line.behind < 0.0) line.behind = reach_from(line.psi - pi, neg(line.u), backward_cursor);
+  }
+}
+
+double Sweep_model::sector_reach(int sector, const std::array<double, 2>& u) const {
+  const int e = sector_edge_[std::size_t(sector)];
+  if (e < 0) return 0.0;
+  return edge_reach(vertices_[std::size_t(e)], vertices_[(std::size_t(e) + 1) % vertices_.size()], u);
+}
+
+double Sweep_model::reach_from(double theta, const std::array<double, 2>& u, std::size_t& cursor) const {
+  theta = normalized(theta);
+  if (theta < angles_.front()) return sector_reach(int(angles_.size()) - 1, u);  // the sector across -pi
+  if (angles_[cursor] > theta) cursor = 0;  // not ascending: start over
+  while (cursor + 1 < angles_.size() && angles_[cursor + 1] <= theta) ++cursor;
+  if (angles_[cursor] == theta) return vertex_reach_[cursor];
+  return sector_reach(int(cursor), u);
+}
+
+double Sweep_model::reach_at(double theta, const std::array<double, 2>& u) const {
+  theta = normalized(theta);
+  const auto it = std::upper_bound(angles_.begin(), angles_.end(), theta);
+  if (it == angles_.begin()) return sector_reach(int(angles_.size()) - 1, u);  // the sector across -pi
+  const std::size_t i = std::size_t(it - angles_.begin()) - 1;
+  if (angles_[i] == theta) return vertex_reach_[i];
+  return sector_reach(int(i), u);
+}
+
+double Sweep_model::reach(double theta_radians) const {
+  if (!std::isfinite(theta_radians)) throw std::invalid_argument("trap_check: theta must be finite");
+  const double theta = normalized(theta_radians);
+  return reach_at(theta, unit_at(theta));
+}
+
+std::size_t Sweep_model::sampled_lines() const { return lines_.size(); }
+
+// (L, R) of every sampled line, measured along the part-frame unit vector m (the cut normal turned back into
+// the part frame); corners[j] = the componentwise max over lines j and j + 1 (cyclically; the last with the
+// first turned by pi), or (-1, -1) where the vertical (<u, m> = 0) lies strictly between them: there both
+// ends run monotonically to C, so the corner is dominated by the two samples.
+void Sweep_model::frame_pairs(const std::array<double, 2>& m, std::vector<std::array<double, 2>>& samples,
+                              std::vector<std::array<double, 2>>& corners) const {
+  const std::size_t count = lines_.size();
+  samples.resize(count);
+  corners.resize(count);
+  std::vector<double> k(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    k[j] = dot(lines_[j].u, m);
+    samples[j] = line_pair(lines_[j].ahead, lines_[j].behind, k[j]);
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t next = j + 1 < count ? j + 1 : 0;
+    const double k_next = j + 1 < count ? k[next] : -k[next];
+    if (k[j] * k_next < 0.0) {
+      corners[j] = {-1.0, -1.0};
+    } else {
+      corners[j] = {std::max(samples[j][0], samples[next][0]), std::max(samples[j][1], samples[next][1])};
+    }
+  }
+}
+
+Width_bounds Sweep_model::safe_width(double alpha_radians, Safety_rule rule) const {
+  if (!std::isfinite(alpha_radians)) throw std::invalid_argument("trap_check: alpha must be finite");
+  // The track's +x axis in the part frame: R(-alpha) (1, 0).
+  const Vec m{std::cos(alpha_radians), -std::sin(alpha_radians)};
+  const double tolerance = relative_length_tolerance * scale_;
+  Width_bounds raw{0.0, 0.0};
+  if (rule == Safety_rule::support_segment) {
+    std::vector<Pair> samples, corners;
+    frame_pairs(m, samples, corners);
+    raw = {widest_gap_in_place(samples), widest_gap_in_place(corners)};
+  } else {
+    const Profile profile(vertices_, m, tolerance);
+    const double behind_extent = -profile.min_x(), ahead_extent = profile.max_x();
+    if (behind_extent > 0.0 && ahead_extent > 0.0) {
+      const int placements = resolution_.placements;
+      std::vector<double> ts;
+      for (int k = 0; k <= placements; ++k)
+        ts.push_back(k == placements ? behind_extent : behind_extent * k / placements);
+      for (const double x : profile.abscissae())
+        if (x < 0.0) ts.push_back(-x);
+      std::sort(ts.begin(), ts.end());
+      ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+
+      std::vector<Pair> lower_pairs, upper_pairs;
+      double previous_low = 0.0, previous_high = ahead_extent;  // S(t) <= extent ahead
+      for (std::size_t k = 0; k < ts.size(); ++k) {
+        const double t = ts[k];
+        const Side behind = profile.behind(t);
+        const auto safe = [&](double s) { return hull_contains_c(behind, profile.ahead(s)); };
+        double low, high;
+        if (!safe(0.0)) {
+          low = high = 0.0;  // unsafe for every gap at this t and beyond: neutral pair
+        } else if (safe(ahead_extent)) {
+          low = high = ahead_extent;
+        } else {
+          low = 0.0;
+          high = ahead_extent;
+          // S is non-increasing in t: the previous bracket's upper end is unsafe here too, and if its lower
+          // end is still safe the previous bracket holds as it is.
+          if (previous_low > 0.0 && previous_low < ahead_extent) {
+            if (safe(previous_low)) {
+              low = previous_low;
+              high = std::min(high, previous_high);
+            } else {
+              high = previous_low;
+            }
+          }
+          for (int i = 0; i < 200 && high - low > bisection_relative_tolerance * scale_; ++i) {
+            const double mid = 0.5 * (low + high);
+            (safe(mid) ? low : high) = mid;
+          }
+        }
+        lower_pairs.push_back({t, low});
+        if (k > 0) upper_pairs.push_back({t, previous_high});
+        previous_low = low;
+        previous_high = high;
+      }
+      raw = {widest_gap_in_place(lower_pairs), widest_gap_in_place(upper_pairs)};
+    }
+  }
+  return {std::max(0.0, raw.lower - tolerance), raw.upper + tolerance};
+}
+
+bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double width, Safety_rule rule) const {
   if (!std::isfinite(alpha_radians)) throw std::invalid_argument("trap_check: alpha must be finite");
   if (!(phi_radians > 0.0 && phi_radians < pi)) throw std::invalid_argument("trap_check: phi must be in (0, pi)");
   if (!(width >= 0.0) || !std::isfinite(width)) throw std::invalid_argument("trap_check: width must be >= 0");
   if (width == 0.0) return true;
 
-  // Track frame, C-relative: the part turned by alpha. The cut lies between <p, m> = 0 and <p, m> = width.
-  const std::vector<Vec> shape = rotated(outline, alpha_radians);
-  const double scale = size_of(shape);
-  const double tolerance = relative_length_tolerance * scale;
-  const Frame frame{{std::sin(phi_radians), -std::cos(phi_radians)}, {std::cos(phi_radians), std::sin(phi_radians)}};
-  double min_y = std::numeric_limits<double>::infinity();
-  for (const Vec& p : shape) min_y = std::min(min_y, p[1]);
-  const double center_y = -min_y;  // resting against the outer wall y = 0
+  // The track frame: the cut lies between <p, m> = 0 and <p, m> = width, m = (sin phi, -cos phi); the part
+  // frame's points are turned by alpha, so <R(alpha) p, m> = <p, R(-alpha) m>: m is turned back instead.
+  const Vec m_track{std::sin(phi_radians), -std::cos(phi_radians)};
+  const double ca = std::cos(alpha_radians), sa = std::sin(alpha_radians);
+  const Vec m{ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
+  const double tolerance = relative_length_tolerance * scale_;
+  const int placements = resolution_.placements;
+  // C steps along +x with <C, m> = offset(k); y does not matter. An end point is on the track behind iff it
+  // lies at least offset behind C along m, ahead iff at least width - offset ahead.
+  const auto offset = [&](int k) { return k == placements ? width : width * k / placements; };
 
-  std::vector<Direction_sample> samples;
-  if (rule == Safety_rule::support_segment) samples = sample_directions(shape, frame, resolution.directions);
+  if (rule == Safety_rule::physical) {
+    // The cut lines relative to C, along m: x = -offset behind, x = width - offset ahead.
+    std::vector<double> cuts;
+    cuts.reserve(2 * std::size_t(placements) + 2);
+    for (int k = placements; k >= 0; --k) cuts.push_back(-offset(k));
+    for (int k = placements; k >= 0; --k) cuts.push_back(width - offset(k));
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());  // ascending: -width .. 0 .. width
+    const Cut_profile profile(vertices_, m, cuts, tolerance);
+    const auto cut = [&](double x) { return std::size_t(std::lower_bound(cuts.begin(), cuts.end(), x) - cuts.begin()); };
+    for (int k = 0; k <= placements; ++k) {
+      const double t = offset(k);
+      if (!hull_contains_c(profile.behind(cut(-t)), profile.ahead(cut(width - t)))) return false;
+    }
+    return true;
+  }
 
-  std::vector<Vec> world(shape.size()), clipped;
-  for (int k = 0; k <= resolution.placements; ++k) {
-    // C at (x, center_y) with <C, m> = offset: steps of equal length along +x.
-    const double offset = k == resolution.placements ? width : width * k / resolution.placements;
-    const double center_x = (offset - center_y * frame.m[1]) / frame.m[0];
-    const Vec center{center_x, center_y};
-    const double c_m = dot(center, frame.m);  // == offset up to rounding
-    bool safe;
-    if (rule == Safety_rule::support_segment) {
-      // An end point q is on the track behind iff <q, m> <= 0, i.e. it lies c_m behind C along m;
-      // ahead iff <q, m> >= width.
-      safe = support_active(shape, frame, samples, c_m, width - c_m, tolerance);
-    } else {
-      for (std::size_t i = 0; i < shape.size(); ++i) world[i] = {shape[i][0] + center[0], shape[i][1] + center[1]};
-      clipped.clear();
-      clip_points(world, frame.m, 0.0, -1, clipped);
-      const bool any_behind = !clipped.empty();
-      const std::size_t behind_count = clipped.size();
-      clip_points(world, frame.m, width, +1, clipped);
-      const bool any_ahead = clipped.size() > behind_count;
-      for (Vec& p : clipped) p = sub(p, center);
-      safe = any_behind && any_ahead && origin_in_hull(clipped, tolerance);
+  std::vector<Pair> samples, corners;
+  frame_pairs(m, samples, corners);
+  // best[k] = the largest R over the pairs with L >= offset(k) - tolerance: a pair serves the placements
+  // 0..last(L) (offset is non-decreasing in k).
+  const auto last_served = [&](double behind) {
+    const double estimate = (behind + tolerance) / width * placements;
+    int k = estimate >= placements ? placements : (estimate < 0.0 ? -1 : int(estimate));
+    while (k < placements && offset(k + 1) - tolerance <= behind) ++k;
+    while (k >= 0 && offset(k) - tolerance > behind) --k;
+    return k;
+  };
+  const auto best_per_placement = [&](const std::vector<Pair>& pairs) {
+    std::vector<double> best(std::size_t(placements) + 1, -infinity);
+    for (const Pair& p : pairs) {
+      if (p[0] < 0.0) continue;  // no corner
+      const int k = last_served(p[0]);
+      if (k >= 0) best[std::size_t(k)] = std::max(best[std::size_t(k)], p[1]);
+    }
+    for (int k = placements; k-- > 0;) best[std::size_t(k)] = std::max(best[std::size_t(k)], best[std::size_t(k) + 1]);
+    return best;
+  };
+  const std::vector<double> best_sample = best_per_placement(samples);
+  const std::vector<double> best_corner = best_per_placement(corners);
+  const std::size_t count = lines_.size();
+
+  struct Point {
+    double psi, behind, ahead;
+  };
+  const auto evaluate = [&](double psi) {
+    const Vec u = unit_at(psi);
+    const Pair p = line_pair(reach_at(psi, u), reach_at(psi + pi, neg(u)), dot(u, m));
+    return Point{psi, p[0], p[1]};
+  };
+  for (int k = 0; k <= placements; ++k) {
+    const double need_behind = offset(k), need_ahead = width - need_behind;
+    if (best_sample[std::size_t(k)] >= need_ahead - tolerance) continue;   // a sampled segment is active
+    if (best_corner[std::size_t(k)] < need_ahead - tolerance) return false;  // none between samples either
+    const auto active = [&](double behind, double ahead) {
+      return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
+    };
+    // Bisection inside every pair of consecutive samples whose corner is active (between samples each end
+    // moves monotonically along one edge).
+    bool safe = false;
+    for (std::size_t j = 0; j < count && !safe; ++j) {
+      if (!active(corners[j][0], corners[j][1])) continue;
+      const std::size_t next = j + 1 < count ? j + 1 : 0;
+      const Point a{lines_[j].psi, samples[j][0], samples[j][1]};
+      const Point b{j + 1 < count ? lines_[next].psi : lines_[next].psi + pi, samples[next][0], samples[next][1]};
+      std::vector<std::pair<Point, Point>> stack{{a, b}};
+      int evaluations = 0;
+      while (!stack.empty() && evaluations < 4000) {
+        const auto [lo, hi] = stack.back();
+        stack.pop_back();
+        if (hi.psi - lo.psi < refinement_min_width) continue;
+        const Point mid = evaluate(0.5 * (lo.psi + hi.psi));
+        ++evaluations;
+        if (active(mid.behind, mid.ahead)) {
+          safe = true;
+          break;
+        }
+        if (active(std::max(lo.behind, mid.behind), std::max(lo.ahead, mid.ahead))) stack.push_back({lo, mid});
+        if (active(std::max(mid.behind, hi.behind), std::max(mid.ahead, hi.ahead))) stack.push_back({mid, hi});
+      }
     }
     if (!safe) return false;
   }
   return true;
+}
+
+// ---- Free functions ---------------------------------------------------------------------------------
+
+double widest_gap_of_pairs(std::vector<std::array<double, 2>> pairs) { return widest_gap_in_place(pairs); }
+
+namespace {
+
+// The free functions' model: the last one built on this thread, reused while the outline (compared vertex by
+// vertex, O(n)) and the resolution stay the same. A pure memo: the answers are those of a fresh model.
+const Sweep_model& model_for(const Outline& outline, const Sweep_resolution& resolution) {
+  thread_local std::unique_ptr<Sweep_model> model;
+  thread_local Outline outline_key;
+  thread_local Sweep_resolution resolution_key;
+  if (!model || resolution.directions != resolution_key.directions ||
+      resolution.placements != resolution_key.placements || outline.vertices != outline_key.vertices) {
+    model.reset();
+    model = std::make_unique<Sweep_model>(outline, resolution);  // throws on bad input: nothing cached
+    outline_key = outline;
+    resolution_key = resolution;
+  }
+  return *model;
+}
+
+}  // namespace
+
+Width_bounds sweep_safe_width(const Outline& outline, double alpha_radians, Safety_rule rule,
+                              const Sweep_resolution& resolution) {
+  return model_for(outline, resolution).safe_width(alpha_radians, rule);
+}
+
+bool sweep_passes_trap(const Outline& outline, double alpha_radians, double phi_radians, double width,
+                       Safety_rule rule, const Sweep_resolution& resolution) {
+  return model_for(outline, resolution).passes_trap(alpha_radians, phi_radians, width, rule);
 }
 
 Outline make_outline(const std::vector<std::array<double, 2>>& points, std::array<double, 2> center_of_mass) {

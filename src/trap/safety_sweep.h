@@ -43,22 +43,28 @@
 // support_segment: a support segment in direction beta (cos beta >= 0) has
 // L = rho(beta + pi) cos beta (its end behind C, measured along x) and
 // R = rho(beta) cos beta (its end ahead), rho = distance from C to the farthest
-// boundary point on the ray (own ray casting against every edge). D is the
-// down-closure of these pairs. Directions sampled over the half turn
-// [-90 deg, 90 deg]: `directions` + 1 evenly spaced ones plus, for every vertex
-// v, the direction of v or of -v (whichever points forward), so that no
-// vertex direction lies strictly between two samples. Between two consecutive
-// samples both rays stay on the same edges (the crossing order along a ray can
-// only change at a vertex), so each end point moves monotonically along its
-// edge and L and R are monotone; at a sample the farthest point is the larger
-// of the two one-sided limits (the radial function is upper semicontinuous).
+// boundary point on the ray (see "Radial function" below). D is the
+// down-closure of these pairs. Sampled lines through C, fixed in the part
+// frame (so one table serves every alpha and both ends of each segment):
+// `directions` evenly spaced lines per half turn (part-frame angles
+// k pi / directions) plus the line through every vertex other than C itself,
+// so that no vertex direction lies strictly between two consecutive lines.
+// Between two consecutive lines both rays stay on the same edges (the
+// crossing order along a ray can only change at a vertex), so each end point
+// moves monotonically along its edge and L and R are monotone; at a sampled
+// vertex direction the farthest point is the larger of the two one-sided
+// limits (the radial function is upper semicontinuous). Where the vertical
+// (cos beta = 0) lies between two consecutive lines, both ends run
+// monotonically to x = 0 there, so the pairs in between are dominated by the
+// two samples.
 //   lower = formula on the sampled pairs (each is a true support segment);
 //   upper = formula on the corners (max L, max R) of consecutive samples,
 //           which dominate every support segment between them.
 // physical: S(t) = sup{ s : (t, s) in D } is non-increasing. t is sampled at
 // `placements` + 1 evenly spaced values in [0, L_max] (L_max = extent of P
 // behind C) plus t = -x_v for every vertex behind C; at each, S(t) is bracketed
-// by bisection on s (to 1e-10 of the part's size), [s_lo, s_hi].
+// by bisection on s (to 1e-10 of the part's size), [s_lo, s_hi] (where the
+// previous t's bracket is still valid -- its s_lo still safe -- it is kept).
 //   lower = formula on the pairs (t_k, s_lo(t_k));
 //   upper = formula on the pairs (t_k, s_hi(t_(k-1))), since S(t) <= S(t_(k-1))
 //           on (t_(k-1), t_k] and nothing is safe for t > L_max.
@@ -72,15 +78,53 @@
 // limited by a tilted support segment (the corners overshoot by one direction
 // step), 0 where F is the part's extent or set by a vertex direction; physical
 // rule about L_max / placements.
-// Tolerances: a ray meets an edge if the edge parameter is in
-// [-1e-12, 1 + 1e-12] (so rays through vertices catch them); evenly spaced
-// directions closer than 1e-9 rad to a vertex direction are dropped; C within
-// 1e-12 of the part's size from a hull point counts as inside.
+// Tolerances: evenly spaced lines closer than 1e-9 rad to a vertex line are
+// dropped; C within 1e-12 of the part's size from a clipped point counts as
+// inside the hull; elevation sums within 1e-12 rad of 0 count as C on the hull.
 //
-// Cost per call, n vertices, D = directions, N = placements:
-//   support_segment: (D + n) sampled directions x 2 rays x n edges, i.e.
-//     O(n (D + n)), plus a sort of D + n samples;
-//   physical: (N + n) values of t x ~35 bisection steps x O(n).
+// ---- Radial function (Sweep_model, built once per outline) -------------------
+//
+// Sort the distinct vertex directions seen from C (every vertex but C itself);
+// inside each open angular sector between consecutive ones, the set of edges
+// crossed by the ray is fixed and so is their order along it (edges of a
+// simple polygon do not cross), so the farthest boundary point lies on one
+// edge, found for all sectors at once by a segment tree over the sectors into
+// which every edge is inserted along its angular span (one comparison per
+// tree node, O(n log n) however much the spans overlap). A ray in a sector is
+// then cast against that one edge; a ray on a vertex direction takes the
+// farthest of the vertices on it and the two adjacent sectors' edges (radial
+// edges, along a ray, are caught by their end vertices). This is exact up to
+// rounding, without an edge-parameter tolerance.
+//
+// Physical rule, per orientation (frame of the cut normal m): the vertices
+// sorted along m with prefix / suffix extremes of their elevations seen from
+// C, and the highest and lowest boundary point on any line <p, m> = const (the
+// topmost / bottommost edge per slab between consecutive vertex abscissae, by
+// the same segment tree); C is in the hull of (P n {x <= -t}) u (P n {x >= s})
+// iff both are non-empty and the extreme elevations of the two sides (those
+// vertices and the two cut lines' highest and lowest points) sum to >= 0 for
+// the highest and <= 0 for the lowest. sweep_passes_trap knows its cut lines
+// in advance (2 N + 2 abscissae along m): each vertex is filed under the
+// nearest cut on its side and each edge inserted into a segment tree over the
+// cuts it spans, without sorting the vertices.
+//
+// Cost, n vertices, D = directions, N = placements:
+//   Sweep_model construction: O(n log n + D) (sort of the vertex directions,
+//     the segment tree, then D + n sampled lines by merging sorted runs and
+//     monotone cursors).
+//   safe_width, support_segment: O(D + n) pairs; dominated pairs are dropped
+//     in O(D + n) (bucketed by L) before the survivors are sorted.
+//   safe_width, physical: O(n log n) for the profile, then (N + n) values of t,
+//     each O(log n) per test (about 3 tests when the previous bracket holds,
+//     ~35 bisection steps otherwise).
+//   passes_trap, support_segment: O(D + n + N), plus O(log n) per bisection
+//     step in pairs of samples whose corner is active (a scan of the D + n
+//     corners at each placement that needs one).
+//   passes_trap, physical: O(n log N + N).
+// The free functions keep the last Sweep_model built on the calling thread
+// and reuse it while the outline (compared vertex by vertex, O(n)) and the
+// resolution are unchanged; code that checks one outline many times can hold
+// its own Sweep_model instead.
 //
 // ---- sweep_passes_trap ------------------------------------------------------
 //
@@ -90,20 +134,24 @@
 // y of the rotated outline; y does not matter for safety) and steps along +x
 // so that <C, m> runs over `placements` + 1 evenly spaced values from 0 to
 // width (both ends exactly: C on either cut line). Each placement is tested
-// directly in the track frame with the general normal m:
+// directly with the general normal m of the track frame, turned back into the
+// part frame (<R(alpha) p, m> = <p, R(-alpha) m>), not through the guillotine
+// principle:
 // - support_segment: the support segments' end points are measured along m;
-//   directions sampled as above (evenly spaced plus vertex directions) and,
-//   where a pair of consecutive samples could hide an active segment (its
-//   corner is active), bisected until one is found or the interval is below
-//   1e-11 rad: exact per placement up to that resolution.
-// - physical: the clipped point sets on either side, C tested against their
-//   hull by the largest angular gap around C (no axis-aligned shortcut).
+//   the sampled lines above and, where a pair of consecutive samples could
+//   hide an active segment (its corner is active), bisected until one is found
+//   or the interval is below 1e-11 rad: exact per placement up to that
+//   resolution.
+// - physical: the hull test of the physical rule above with the cut lines
+//   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
+//   <C, m> along m), from the profile along m.
 // Placements between the steps are not tested: a failure confined to less
 // than width / placements of travel (perpendicular to the cut) is missed, so
 // near the threshold (within about width / placements) the answer can be
 // true although the exact one is false.
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace partfeed::trap_check {
@@ -116,7 +164,8 @@ struct Outline {
 
 enum class Safety_rule { support_segment, physical };
 
-// directions: evenly spaced support directions per half turn (vertex directions are added).
+// directions: evenly spaced support lines per half turn, in the part frame (the lines through the vertices
+// are added).
 // placements: evenly spaced placements across the cut (sweep_passes_trap) or values of t
 // behind C (sweep_safe_width, physical rule).
 struct Sweep_resolution {
@@ -131,15 +180,60 @@ struct Width_bounds {
   double upper;
 };
 
+// A reusable checker for one outline: the radial function and the sampled lines (part frame) are built
+// once; every query below reuses them. The queries are const and thread-safe. Throws std::invalid_argument
+// on a bad outline (fewer than 3 vertices, non-finite or all at the origin) or resolution (directions < 4,
+// placements < 2, or above 10^7).
+class Sweep_model {
+ public:
+  explicit Sweep_model(const Outline&, const Sweep_resolution& = {});
+
+  // Bounds on the widest safe gap at orientation alpha (see above); throws for a non-finite alpha.
+  Width_bounds safe_width(double alpha_radians, Safety_rule) const;
+
+  // The direct test of sweep_passes_trap (see above and there).
+  bool passes_trap(double alpha_radians, double phi_radians, double width, Safety_rule) const;
+
+  // Distance from C to the farthest boundary point of P on the ray from C in part-frame direction theta,
+  // 0 where the ray meets P nowhere (at a vertex direction: the larger one-sided limit).
+  double reach(double theta_radians) const;
+
+  // Number of sampled lines (evenly spaced plus vertex lines).
+  std::size_t sampled_lines() const;
+
+ private:
+  struct Line {
+    double psi;                 // part-frame angle of the line's forward direction u, in [0, pi]
+    std::array<double, 2> u;    // unit vector
+    double ahead, behind;       // reach along u and along -u
+  };
+  double sector_reach(int sector, const std::array<double, 2>& u) const;
+  double reach_at(double theta, const std::array<double, 2>& u) const;
+  double reach_from(double theta, const std::array<double, 2>& u, std::size_t& cursor) const;  // ascending theta
+  void frame_pairs(const std::array<double, 2>& m, std::vector<std::array<double, 2>>& samples,
+                   std::vector<std::array<double, 2>>& corners) const;
+
+  std::vector<std::array<double, 2>> vertices_;
+  Sweep_resolution resolution_;
+  double scale_ = 0.0;                         // largest distance of a vertex from C
+  std::vector<double> angles_;                 // distinct vertex directions, ascending in (-pi, pi]
+  std::vector<std::array<double, 2>> units_;   // their unit vectors
+  std::vector<double> vertex_reach_;           // reach on each vertex direction
+  std::vector<int> sector_edge_;               // farthest edge in sector (angles_[i], angles_[i + 1]), -1: none
+  std::vector<Line> lines_;                    // sampled lines, by psi
+};
+
 // Throws std::invalid_argument on a bad outline (fewer than 3 vertices, non-finite or all at the
-// origin) or resolution (directions < 4, placements < 2, or above 10^7).
+// origin) or resolution (directions < 4, placements < 2, or above 10^7). Uses the thread's cached Sweep_model
+// (see "Cost" above).
 Width_bounds sweep_safe_width(const Outline&, double alpha_radians, Safety_rule, const Sweep_resolution& = {});
 
 // Direct test in the track frame of MODEL.md section 4 (no guillotine principle): the part rotated by alpha
 // travels along +x across the cut between two parallel lines at angle phi (radians, in (0, pi)) with the
 // travel direction, perpendicular distance `width` apart; returns true if every sampled placement along the
 // way is safe under `rule`. width = 0 is no cut (true). Throws std::invalid_argument for phi outside
-// (0, pi), a negative or non-finite width, or a bad outline or resolution.
+// (0, pi), a negative or non-finite width, or a bad outline or resolution. Uses the thread's cached
+// Sweep_model.
 bool sweep_passes_trap(const Outline&, double alpha_radians, double phi_radians, double width, Safety_rule,
                        const Sweep_resolution& = {});
 

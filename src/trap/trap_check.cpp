@@ -38,12 +38,9 @@ bool Trap_check::feeds(int preferred) const {
 
 Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width) {
   using trap_check::Safety_rule;
-  const trap_check::Outline outline = outline_of(part);
-  // The pass/fail sweep bisects between its direction samples, so each
-  // placement's verdict is exact whatever their number; fewer directions only
-  // widen the reported width bounds. Vertex directions are always sampled.
-  trap_check::Sweep_resolution resolution;
-  resolution.directions = 360;
+  // One model of the outline (its rays cast once, in the part frame) serves
+  // every orientation and both rules.
+  const trap_check::Sweep_model model(outline_of(part));
   Trap_check check;
   for (const auto& s : push.stable_orientations()) {
     Trap_orientation o;
@@ -52,11 +49,10 @@ Trap_check check_guillotine_trap(const Part& part, const Push_function& push, do
     o.alpha_degrees = std::fmod(270.0 - o.contact_normal_degrees + 360.0, 360.0);
     o.probability = s.probability;
     const double alpha = o.alpha_degrees * degree, phi = phi_degrees * degree;
-    o.passes = trap_check::sweep_passes_trap(outline, alpha, phi, width, Safety_rule::support_segment, resolution);
-    o.physically_carried =
-        trap_check::sweep_passes_trap(outline, alpha, phi, width, Safety_rule::physical, resolution);
+    o.passes = model.passes_trap(alpha, phi, width, Safety_rule::support_segment);
+    o.physically_carried = model.passes_trap(alpha, phi, width, Safety_rule::physical);
     const trap_check::Width_bounds bounds =
-        trap_check::sweep_safe_width(outline, alpha + (90 - phi_degrees) * degree, Safety_rule::support_segment, resolution);
+        model.safe_width(alpha + (90 - phi_degrees) * degree, Safety_rule::support_segment);
     o.sweep_width_lower = bounds.lower;
     o.sweep_width_upper = bounds.upper;
     o.safe_width = bounds.lower;

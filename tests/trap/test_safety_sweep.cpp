@@ -24,6 +24,7 @@ using partfeed::trap_check::area_centroid;
 using partfeed::trap_check::make_outline;
 using partfeed::trap_check::Outline;
 using partfeed::trap_check::Safety_rule;
+using partfeed::trap_check::Sweep_model;
 using partfeed::trap_check::Sweep_resolution;
 using partfeed::trap_check::sweep_passes_trap;
 using partfeed::trap_check::sweep_safe_width;
@@ -111,6 +112,263 @@ bool pairs_safe_for(const Points& pairs, double g) {
 const Points fork_points = {{-5, -0.5}, {0, -0.5}, {0, -3}, {5, -3}, {5, -2}, {1, -2},
                             {1, 2},     {5, 2},    {5, 3},  {0, 3},  {0, 0.5}, {-5, 0.5}};
 
+
+// ---- Reference: the previous brute-force implementation ---------------------------------------------------
+// Every ray cast against every edge (edge parameter tolerance 1e-12), directions sampled in the track frame,
+// the physical rule by clipping the whole polygon per test, sweep_passes_trap in the track frame with the
+// general normal and the largest angular gap. O(n (D + n)) per call; kept here to check Sweep_model against.
+namespace legacy {
+
+using Vec = std::array<double, 2>;
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
+double cross(const Vec& a, const Vec& b) { return a[0] * b[1] - a[1] * b[0]; }
+double norm(const Vec& a) { return std::hypot(a[0], a[1]); }
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1]}; }
+Vec neg(const Vec& a) { return {-a[0], -a[1]}; }
+
+std::vector<Vec> rotated(const Outline& outline, double alpha) {
+  const double c = std::cos(alpha), s = std::sin(alpha);
+  std::vector<Vec> result;
+  for (const Vec& v : outline.vertices) result.push_back({c * v[0] - s * v[1], s * v[0] + c * v[1]});
+  return result;
+}
+
+double size_of(const std::vector<Vec>& points) {
+  double scale = 0.0;
+  for (const Vec& p : points) scale = std::max(scale, norm(p));
+  return scale;
+}
+
+double ray_reach(const std::vector<Vec>& polygon, const Vec& u) {
+  double best = 0.0;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec& p = polygon[i];
+    const Vec d = sub(polygon[(i + 1) % n], p);
+    const double denominator = cross(u, d);
+    if (std::abs(denominator) <= 1e-14 * norm(d)) continue;
+    const double lambda = cross(p, u) / denominator;
+    if (lambda < -1e-12 || lambda > 1.0 + 1e-12) continue;
+    best = std::max(best, cross(p, d) / denominator);
+  }
+  return best;
+}
+
+struct Sample {
+  double delta, behind, ahead;
+};
+struct Frame {
+  Vec m, across;
+};
+
+Sample evaluate(const std::vector<Vec>& polygon, const Frame& frame, double delta, const Vec& u) {
+  const double k = std::max(0.0, dot(u, frame.m));
+  return {delta, ray_reach(polygon, neg(u)) * k, ray_reach(polygon, u) * k};
+}
+
+Vec direction_at(const Frame& frame, double delta) {
+  if (delta <= -pi / 2) return neg(frame.across);
+  if (delta >= pi / 2) return frame.across;
+  const double c = std::cos(delta), s = std::sin(delta);
+  return {c * frame.m[0] + s * frame.across[0], c * frame.m[1] + s * frame.across[1]};
+}
+
+std::vector<Sample> sample_directions(const std::vector<Vec>& polygon, const Frame& frame, int directions) {
+  const double scale = size_of(polygon);
+  std::vector<std::pair<double, Vec>> events;
+  for (const Vec& p : polygon) {
+    const double r = norm(p);
+    if (r <= 1e-12 * scale) continue;
+    Vec u{p[0] / r, p[1] / r};
+    if (dot(u, frame.m) < 0.0) u = neg(u);
+    events.emplace_back(std::atan2(dot(u, frame.across), dot(u, frame.m)), u);
+  }
+  std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> event_angles;
+  for (const auto& e : events) event_angles.push_back(e.first);
+  std::vector<std::pair<double, Vec>> all = events;
+  for (int k = 0; k <= directions; ++k) {
+    const double delta = k == 0 ? -pi / 2 : (k == directions ? pi / 2 : pi * (double(k) / directions - 0.5));
+    const auto it = std::lower_bound(event_angles.begin(), event_angles.end(), delta);
+    const bool near_event = (it != event_angles.end() && *it - delta < 1e-9) ||
+                            (it != event_angles.begin() && delta - *(it - 1) < 1e-9);
+    if (!near_event) all.emplace_back(delta, direction_at(frame, delta));
+  }
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Sample> samples;
+  for (const auto& [delta, u] : all) samples.push_back(evaluate(polygon, frame, delta, u));
+  return samples;
+}
+
+void clip_points(const std::vector<Vec>& polygon, const Vec& m, double level, int side, std::vector<Vec>& out) {
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec& p = polygon[i];
+    const double xp = dot(p, m) - level;
+    if ((side < 0 && xp <= 0.0) || (side > 0 && xp >= 0.0)) out.push_back(p);
+    const Vec& q = polygon[(i + 1) % n];
+    const double xq = dot(q, m) - level;
+    if ((xp < 0.0 && xq > 0.0) || (xp > 0.0 && xq < 0.0)) {
+      const double w = xp / (xp - xq);
+      out.push_back({p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1])});
+    }
+  }
+}
+
+bool origin_in_hull(const std::vector<Vec>& points, double length_tolerance) {
+  std::vector<double> angles;
+  for (const Vec& p : points) {
+    if (norm(p) <= length_tolerance) return true;
+    angles.push_back(std::atan2(p[1], p[0]));
+  }
+  if (angles.size() < 2) return false;
+  std::sort(angles.begin(), angles.end());
+  double largest_gap = 2 * pi - (angles.back() - angles.front());
+  for (std::size_t i = 0; i + 1 < angles.size(); ++i) largest_gap = std::max(largest_gap, angles[i + 1] - angles[i]);
+  return largest_gap <= pi + 1e-12;
+}
+
+bool physical_safe_axis(const std::vector<Vec>& polygon, double t, double s, double tolerance) {
+  std::vector<Vec> behind, ahead;
+  clip_points(polygon, {1.0, 0.0}, -t, -1, behind);
+  clip_points(polygon, {1.0, 0.0}, s, +1, ahead);
+  if (behind.empty() || ahead.empty()) return false;
+  double max_a = -pi, min_a = pi, max_b = -pi, min_b = pi;
+  for (const Vec& a : behind) {
+    if (norm(a) <= tolerance) return true;
+    max_a = std::max(max_a, std::atan2(a[1], -a[0]));
+    min_a = std::min(min_a, std::atan2(a[1], -a[0]));
+  }
+  for (const Vec& b : ahead) {
+    if (norm(b) <= tolerance) return true;
+    max_b = std::max(max_b, std::atan2(b[1], b[0]));
+    min_b = std::min(min_b, std::atan2(b[1], b[0]));
+  }
+  return max_a + max_b >= -1e-12 && min_a + min_b <= 1e-12;
+}
+
+Width_bounds physical_width(const std::vector<Vec>& polygon, int placements) {
+  const double scale = size_of(polygon), tolerance = 1e-12 * scale;
+  double min_x = INFINITY, max_x = -INFINITY;
+  for (const Vec& p : polygon) {
+    min_x = std::min(min_x, p[0]);
+    max_x = std::max(max_x, p[0]);
+  }
+  const double behind_extent = -min_x, ahead_extent = max_x;
+  if (!(behind_extent > 0.0) || !(ahead_extent > 0.0)) return {0.0, 0.0};
+  std::vector<double> ts;
+  for (int k = 0; k <= placements; ++k) ts.push_back(k == placements ? behind_extent : behind_extent * k / placements);
+  for (const Vec& p : polygon)
+    if (p[0] < 0.0) ts.push_back(-p[0]);
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  Points lower_pairs, upper_pairs;
+  double previous_high = ahead_extent;
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    const double t = ts[k];
+    double low, high;
+    if (!physical_safe_axis(polygon, t, 0.0, tolerance)) {
+      low = high = 0.0;
+    } else if (physical_safe_axis(polygon, t, ahead_extent, tolerance)) {
+      low = high = ahead_extent;
+    } else {
+      low = 0.0;
+      high = ahead_extent;
+      for (int i = 0; i < 200 && high - low > 1e-10 * scale; ++i) {
+        const double mid = 0.5 * (low + high);
+        (physical_safe_axis(polygon, t, mid, tolerance) ? low : high) = mid;
+      }
+    }
+    lower_pairs.push_back({t, low});
+    if (k > 0) upper_pairs.push_back({t, previous_high});
+    previous_high = high;
+  }
+  return {widest_gap_of_pairs(lower_pairs), widest_gap_of_pairs(upper_pairs)};
+}
+
+Width_bounds safe_width(const Outline& outline, double alpha, Safety_rule rule, const Sweep_resolution& res = {}) {
+  const std::vector<Vec> polygon = rotated(outline, alpha);
+  Width_bounds raw{0.0, 0.0};
+  if (rule == Safety_rule::support_segment) {
+    const std::vector<Sample> samples = sample_directions(polygon, {{1.0, 0.0}, {0.0, 1.0}}, res.directions);
+    Points lower_pairs, upper_pairs;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      lower_pairs.push_back({samples[i].behind, samples[i].ahead});
+      if (i + 1 < samples.size())
+        upper_pairs.push_back({std::max(samples[i].behind, samples[i + 1].behind),
+                               std::max(samples[i].ahead, samples[i + 1].ahead)});
+    }
+    raw = {widest_gap_of_pairs(lower_pairs), widest_gap_of_pairs(upper_pairs)};
+  } else {
+    raw = physical_width(polygon, res.placements);
+  }
+  const double pad = 1e-12 * size_of(polygon);
+  return {std::max(0.0, raw.lower - pad), raw.upper + pad};
+}
+
+bool support_active(const std::vector<Vec>& polygon, const Frame& frame, const std::vector<Sample>& samples,
+                    double need_behind, double need_ahead, double tolerance) {
+  const auto active = [&](double behind, double ahead) {
+    return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
+  };
+  for (const Sample& s : samples)
+    if (active(s.behind, s.ahead)) return true;
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    const Sample& a = samples[i];
+    const Sample& b = samples[i + 1];
+    if (!active(std::max(a.behind, b.behind), std::max(a.ahead, b.ahead))) continue;
+    std::vector<std::pair<Sample, Sample>> stack{{a, b}};
+    int evaluations = 0;
+    while (!stack.empty() && evaluations < 4000) {
+      const auto [lo, hi] = stack.back();
+      stack.pop_back();
+      if (hi.delta - lo.delta < 1e-11) continue;
+      const double delta = 0.5 * (lo.delta + hi.delta);
+      const Sample mid = evaluate(polygon, frame, delta, direction_at(frame, delta));
+      ++evaluations;
+      if (active(mid.behind, mid.ahead)) return true;
+      if (active(std::max(lo.behind, mid.behind), std::max(lo.ahead, mid.ahead))) stack.push_back({lo, mid});
+      if (active(std::max(mid.behind, hi.behind), std::max(mid.ahead, hi.ahead))) stack.push_back({mid, hi});
+    }
+  }
+  return false;
+}
+
+bool passes_trap(const Outline& outline, double alpha, double phi, double width, Safety_rule rule,
+                 const Sweep_resolution& res = {}) {
+  if (width == 0.0) return true;
+  const std::vector<Vec> shape = rotated(outline, alpha);
+  const double tolerance = 1e-12 * size_of(shape);
+  const Frame frame{{std::sin(phi), -std::cos(phi)}, {std::cos(phi), std::sin(phi)}};
+  double min_y = INFINITY;
+  for (const Vec& p : shape) min_y = std::min(min_y, p[1]);
+  const double center_y = -min_y;
+  std::vector<Sample> samples;
+  if (rule == Safety_rule::support_segment) samples = sample_directions(shape, frame, res.directions);
+  std::vector<Vec> world(shape.size()), clipped;
+  for (int k = 0; k <= res.placements; ++k) {
+    const double offset = k == res.placements ? width : width * k / res.placements;
+    const Vec center{(offset - center_y * frame.m[1]) / frame.m[0], center_y};
+    const double c_m = dot(center, frame.m);
+    bool safe;
+    if (rule == Safety_rule::support_segment) {
+      safe = support_active(shape, frame, samples, c_m, width - c_m, tolerance);
+    } else {
+      for (std::size_t i = 0; i < shape.size(); ++i) world[i] = {shape[i][0] + center[0], shape[i][1] + center[1]};
+      clipped.clear();
+      clip_points(world, frame.m, 0.0, -1, clipped);
+      const std::size_t behind_count = clipped.size();
+      clip_points(world, frame.m, width, +1, clipped);
+      const bool both = behind_count > 0 && clipped.size() > behind_count;
+      for (Vec& p : clipped) p = sub(p, center);
+      safe = both && origin_in_hull(clipped, tolerance);
+    }
+    if (!safe) return false;
+  }
+  return true;
+}
+
+}  // namespace legacy
 }  // namespace
 
 TEST_CASE("widest_gap_of_pairs: hand examples", "[trap_check]") {
@@ -427,4 +685,259 @@ TEST_CASE("invalid input is rejected", "[trap_check]") {
   const Outline clockwise{{{-1, 1}, {1, 1}, {1, -1}, {-1, -1}}};
   for (Safety_rule rule : {support, physical})
     CHECK(sweep_safe_width(clockwise, 0.3, rule).lower == Approx(sweep_safe_width(square, 0.3, rule).lower));
+}
+
+// ---- Sweep_model against the reference (the previous brute force) ------------------------------------------
+
+namespace {
+
+// A simple polygon star-shaped about a point other than C: rays from C may cross several edges, and C may lie
+// outside P.
+Outline random_off_center(std::mt19937_64& rng, int n) {
+  Points points;
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2 * pi * (i + 0.8 * unit(rng)) / n;
+    const double radius = uniform(rng, 0.2, 1.5);
+    points.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+  }
+  const double r = uniform(rng, 0.0, 1.2), a = uniform(rng, 0, 2 * pi);
+  return make_outline(points, {r * std::cos(a), r * std::sin(a)});
+}
+
+std::vector<Outline> test_parts(std::mt19937_64& rng) {
+  Points band;
+  for (int d = -100; d <= 100; d += 10) band.push_back({2 * std::cos(d * pi / 180), 2 * std::sin(d * pi / 180)});
+  for (int d = 100; d >= -100; d -= 10) band.push_back({1.5 * std::cos(d * pi / 180), 1.5 * std::sin(d * pi / 180)});
+  std::vector<Outline> parts = {
+      make_outline({{-3, -1}, {3, -1}, {3, 1}, {-3, 1}}, {0, 0}),
+      make_outline({{-1, -3}, {1, -3}, {0, 1}}, {0, 0}),
+      make_outline(fork_points, {0, 0}),
+      make_outline(fork_points, {2, 0}),
+      make_outline(band, {0, 0}),
+      make_outline({{-3, -1}, {3, -1}, {3, 3}, {2, 3}, {2, 0}, {-2, 0}, {-2, 3}, {-3, 3}}, {0, 3}),  // radial edges
+      make_outline({{0, 0}, {4, 0}, {0, 4}}, {0, 0}),  // C at a vertex
+  };
+  for (int i = 0; i < 8; ++i) parts.push_back(random_star(rng, 3 + int(rng() % 30)));
+  for (int i = 0; i < 5; ++i) parts.push_back(random_convex(rng, 3 + int(rng() % 12)));
+  for (int i = 0; i < 8; ++i) parts.push_back(random_off_center(rng, 5 + int(rng() % 30)));
+  return parts;
+}
+
+double part_size(const Outline& o) {
+  double s = 0.0;
+  for (const auto& v : o.vertices) s = std::max(s, std::hypot(v[0], v[1]));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Sweep_model::reach equals ray casting against every edge", "[trap_check][model]") {
+  std::mt19937_64 rng(515);
+  for (const Outline& part : test_parts(rng)) {
+    const Sweep_model model(part);
+    const double size = part_size(part);
+    // Exactly on every vertex direction, and random directions (the radial function jumps at vertex
+    // directions, where the reference's edge tolerance catches vertices within about 1e-12 of the ray: a
+    // direction a few ulps beside a tip is compared nowhere).
+    std::vector<double> thetas, vertex_thetas;
+    for (const auto& v : part.vertices)
+      if (v[0] != 0.0 || v[1] != 0.0) vertex_thetas.push_back(std::atan2(v[1], v[0]));
+    thetas = vertex_thetas;
+    for (int i = 0; i < 200; ++i) {
+      const double theta = uniform(rng, -4.0, 4.0);
+      bool near = false;
+      for (double t : vertex_thetas) near = near || std::abs(std::remainder(theta - t, 2 * pi)) < 1e-9;
+      if (!near) thetas.push_back(theta);
+    }
+    for (double theta : thetas) {
+      const double expected = legacy::ray_reach(part.vertices, {std::cos(theta), std::sin(theta)});
+      INFO(describe(part) << " theta " << theta);
+      CHECK(model.reach(theta) == Approx(expected).margin(1e-9 * size));
+    }
+  }
+  // Hand values: C at the right-angle vertex of the triangle (0,0), (4,0), (0,4).
+  const Sweep_model corner(make_outline({{0, 0}, {4, 0}, {0, 4}}, {0, 0}));
+  CHECK(corner.reach(0.0) == Approx(4.0));
+  CHECK(corner.reach(pi / 2) == Approx(4.0));
+  CHECK(corner.reach(pi / 4) == Approx(2 * std::sqrt(2.0)));
+  CHECK(corner.reach(0.3) == Approx(4 / (std::cos(0.3) + std::sin(0.3))));
+  CHECK(corner.reach(pi) == 0.0);
+  CHECK(corner.reach(-pi / 4) == 0.0);
+  CHECK(corner.reach(2 * pi + 0.3) == Approx(corner.reach(0.3)));
+}
+
+TEST_CASE("Sweep_model bounds equal the reference's where both sample the same lines", "[trap_check][model]") {
+  // With an even number of directions and alpha a multiple of pi / directions, the reference's evenly spaced
+  // track-frame directions and the model's part-frame lines are the same lines; both add every vertex
+  // direction. The support bounds then agree to rounding. The physical rule samples the same t in any
+  // orientation: the bounds agree to the bisection tolerance.
+  std::mt19937_64 rng(616);
+  const Sweep_resolution resolution{360, 100};
+  for (const Outline& part : test_parts(rng)) {
+    const Sweep_model model(part, resolution);
+    const double size = part_size(part);
+    CHECK(model.sampled_lines() >= std::size_t(resolution.directions));
+    for (double alpha : {0.0, pi / 2, 7 * pi / 360, -pi}) {
+      const Width_bounds a = model.safe_width(alpha, support);
+      const Width_bounds b = legacy::safe_width(part, alpha, support, resolution);
+      INFO(describe(part) << " alpha " << alpha << " model [" << a.lower << ", " << a.upper << "] reference ["
+                          << b.lower << ", " << b.upper << "]");
+      CHECK(a.lower == Approx(b.lower).margin(1e-9 * size));
+      CHECK(a.upper == Approx(b.upper).margin(1e-9 * size));
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double alpha = uniform(rng, -4, 4);
+      const Width_bounds a = model.safe_width(alpha, physical);
+      const Width_bounds b = legacy::safe_width(part, alpha, physical, resolution);
+      INFO(describe(part) << " alpha " << alpha << " model [" << a.lower << ", " << a.upper << "] reference ["
+                          << b.lower << ", " << b.upper << "]");
+      CHECK(a.lower == Approx(b.lower).margin(1e-9 * size));
+      CHECK(a.upper == Approx(b.upper).margin(1e-9 * size));
+    }
+  }
+}
+
+TEST_CASE("Sweep_model and the reference bracket the same widest gap at any orientation", "[trap_check][model]") {
+  std::mt19937_64 rng(717);
+  for (const Outline& part : test_parts(rng)) {
+    const Sweep_model model(part);
+    const double size = part_size(part);
+    for (int i = 0; i < 4; ++i) {
+      const double alpha = uniform(rng, -4, 4);
+      for (Safety_rule rule : {support, physical}) {
+        const Width_bounds a = model.safe_width(alpha, rule);
+        const Width_bounds b = legacy::safe_width(part, alpha, rule);
+        INFO(describe(part) << " alpha " << alpha << " rule " << int(rule) << " model [" << a.lower << ", "
+                            << a.upper << "] reference [" << b.lower << ", " << b.upper << "]");
+        CHECK(a.lower <= a.upper);
+        CHECK(overlap(a, b, 1e-9 * size));
+        // As tight as the reference up to one direction step's worth (the lines are placed differently).
+        CHECK(a.upper - a.lower <= (b.upper - b.lower) + 0.01 * size);
+      }
+    }
+  }
+}
+
+TEST_CASE("Sweep_model::passes_trap agrees with the reference direct sweep", "[trap_check][model]") {
+  // Widths on both sides of the widest gap F(alpha + 90 deg - phi), and random ones: the model's test (frame
+  // of the cut normal, profile / radial table) and the reference's (track frame, clipping, ray casting) take
+  // the same placements and must give the same answer.
+  std::mt19937_64 rng(818);
+  const Sweep_resolution resolution{360, 120};
+  int disagreements = 0, total = 0;
+  for (const Outline& part : test_parts(rng)) {
+    const Sweep_model model(part, resolution);
+    for (int i = 0; i < 3; ++i) {
+      const double alpha = uniform(rng, -4, 4), phi = uniform(rng, 0.2, 2.9);
+      for (Safety_rule rule : {support, physical}) {
+        const Width_bounds f = model.safe_width(alpha + pi / 2 - phi, rule);
+        std::vector<double> widths = {0.5 * f.lower, 0.95 * f.lower, 1.05 * f.upper, 1.5 * f.upper,
+                                      uniform(rng, 0, 2 * part_size(part))};
+        for (double width : widths) {
+          const bool a = model.passes_trap(alpha, phi, width, rule);
+          const bool b = legacy::passes_trap(part, alpha, phi, width, rule, resolution);
+          INFO(describe(part) << " alpha " << alpha << " phi " << phi << " width " << width << " rule " << int(rule)
+                              << " F in [" << f.lower << ", " << f.upper << "]");
+          CHECK(a == b);
+          ++total;
+          disagreements += a != b;
+        }
+      }
+    }
+  }
+  INFO(disagreements << " of " << total);
+  CHECK(disagreements == 0);
+}
+
+TEST_CASE("one Sweep_model brackets the hand values at every orientation", "[trap_check][model]") {
+  // The rectangle of "rectangle centred on C" (F = 3 |cos alpha| + |sin alpha|) and the equilateral triangle
+  // (F = sqrt(3)/2 at alpha = 0 mod 60 deg, 1/2 at 30 deg mod 60), each with one model for all queries.
+  const Sweep_model rectangle(make_outline({{-3, -1}, {3, -1}, {3, 1}, {-3, 1}}, {0, 0}));
+  for (int k = 0; k < 48; ++k) {
+    const double alpha = k * pi / 24 + 0.01;
+    const double expected = 3 * std::abs(std::cos(alpha)) + std::abs(std::sin(alpha));
+    for (Safety_rule rule : {support, physical}) {
+      INFO("alpha " << alpha << " rule " << int(rule));
+      const Width_bounds f = rectangle.safe_width(alpha, rule);
+      CHECK(f.lower <= expected + 1e-12);
+      CHECK(f.upper >= expected - 1e-12);
+      CHECK(f.upper - f.lower <= 1e-9);
+      CHECK(rectangle.passes_trap(alpha, pi / 2, 0.98 * expected, rule));
+      CHECK_FALSE(rectangle.passes_trap(alpha, pi / 2, 1.02 * expected, rule));
+    }
+  }
+  const double h = std::sqrt(3.0) / 2;
+  const Sweep_model triangle(make_outline({{0, 1}, {-h, -0.5}, {h, -0.5}}, {0, 0}));
+  for (int k = -6; k <= 6; ++k)
+    for (Safety_rule rule : {support, physical}) {
+      const double value = k % 2 == 0 ? h : 0.5;
+      const Width_bounds f = triangle.safe_width(k * pi / 6, rule);
+      INFO("k " << k << " rule " << int(rule));
+      CHECK(f.lower <= value + 1e-12);
+      CHECK(f.upper >= value - 1e-12);
+      CHECK(f.upper - f.lower <= 1e-9);
+    }
+}
+
+TEST_CASE("the free functions answer as a fresh Sweep_model does", "[trap_check][model]") {
+  // They reuse the thread's last model while the outline and resolution are unchanged: alternate two parts
+  // and two resolutions, compare with fresh models exactly.
+  std::mt19937_64 rng(919);
+  const Outline a = random_star(rng, 12), b = random_off_center(rng, 15);
+  const Sweep_resolution coarse{90, 40};
+  for (int round = 0; round < 3; ++round)
+    for (const Outline* part : {&a, &b, &a})
+      for (const Sweep_resolution& resolution : {Sweep_resolution{}, coarse}) {
+        const Sweep_model fresh(*part, resolution);
+        const double alpha = uniform(rng, -4, 4), phi = uniform(rng, 0.2, 2.9);
+        for (Safety_rule rule : {support, physical}) {
+          const Width_bounds x = sweep_safe_width(*part, alpha, rule, resolution);
+          const Width_bounds y = fresh.safe_width(alpha, rule);
+          CHECK(x.lower == y.lower);
+          CHECK(x.upper == y.upper);
+          const double width = uniform(rng, 0.0, 1.5) * y.upper;
+          CHECK(sweep_passes_trap(*part, alpha, phi, width, rule, resolution) ==
+                fresh.passes_trap(alpha, phi, width, rule));
+        }
+      }
+  // A bad outline after a good one still throws (nothing stale is used).
+  CHECK_THROWS_AS(sweep_safe_width(Outline{{{0, 0}, {1, 0}, {NAN, 1}}}, 0.0, support), std::invalid_argument);
+  CHECK_THROWS_AS(Sweep_model(a, Sweep_resolution{3, 400}), std::invalid_argument);
+  const Sweep_model model(a);
+  CHECK_THROWS_AS(model.safe_width(NAN, support), std::invalid_argument);
+  CHECK_THROWS_AS(model.passes_trap(0.0, pi, 1.0, support), std::invalid_argument);
+  CHECK_THROWS_AS(model.passes_trap(0.0, 1.0, -1.0, physical), std::invalid_argument);
+  CHECK(model.passes_trap(0.0, 1.0, 0.0, physical));
+}
+
+TEST_CASE("Sweep_model on larger parts agrees with the reference", "[trap_check][model]") {
+  // 1500 vertices: a spiky star (rays cross one edge each) and an off-centre star (several).
+  std::mt19937_64 rng(1001);
+  for (const Outline& part : {random_star(rng, 1500), random_off_center(rng, 1500)}) {
+    const Sweep_model model(part);
+    const double size = part_size(part);
+    for (double alpha : {0.0, 1.3}) {
+      const Width_bounds a = model.safe_width(alpha, support);
+      const Width_bounds b = legacy::safe_width(part, alpha, support);
+      INFO("alpha " << alpha << " model [" << a.lower << ", " << a.upper << "] reference [" << b.lower << ", "
+                    << b.upper << "]");
+      CHECK(overlap(a, b, 1e-9 * size));
+      if (alpha == 0.0) {  // the same lines (1440 directions, alpha = 0)
+        CHECK(a.lower == Approx(b.lower).margin(1e-9 * size));
+        CHECK(a.upper == Approx(b.upper).margin(1e-9 * size));
+      }
+      const Width_bounds p = model.safe_width(alpha, physical);
+      const Width_bounds q = legacy::safe_width(part, alpha, physical);
+      CHECK(p.lower == Approx(q.lower).margin(1e-9 * size));
+      CHECK(p.upper == Approx(q.upper).margin(1e-9 * size));
+      for (double factor : {0.9, 1.1}) {
+        const double phi = 1.0, g = factor * (factor < 1 ? a.lower : a.upper);
+        const Width_bounds f = model.safe_width(alpha + pi / 2 - phi, support);
+        const double width = factor * (factor < 1 ? f.lower : f.upper);
+        (void)g;
+        CHECK(model.passes_trap(alpha, phi, width, support) == legacy::passes_trap(part, alpha, phi, width, support));
+        CHECK(model.passes_trap(alpha, phi, width, physical) == legacy::passes_trap(part, alpha, phi, width, physical));
+      }
+    }
+  }
 }

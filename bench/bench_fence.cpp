@@ -20,13 +20,14 @@
 // partfeed::Limit_exceeded; it is reported as "depth limit". The growth table
 // has a second column with max_fences = 1000 for the sizes that hit the limit.
 //
-// Usage: bench_fence [--quick] [--example] [--stable N] [--max-fences M]
+// Usage: bench_fence [--quick] [--example] [--suite] [--stable N] [--max-fences M]
 //                    [--repetitions R] [--timeout S] [--jitter J] [--no-guard]
 //                    [--part FILE]
 //   --quick        a smoke run for ctest: few parts, small N, one repetition.
-//   --example, --stable N   the example part, or one near-regular polygon,
-//                  only (for a profiler; with --no-guard the design runs in
-//                  this process).
+//   --example, --suite, --stable N   the example part, the random suite, or
+//                  one near-regular polygon, only; prints one line (for a
+//                  profiler, or to compare two builds back to back; with
+//                  --no-guard the designs run in this process).
 
 #include <Eigen/Dense>
 
@@ -721,6 +722,7 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
 int main(int argc, char** argv) {
   bool quick = false;
   bool only_example = false;
+  bool only_suite = false;
   std::size_t only_stable = 0;
   std::size_t max_fences = 0;
   int only_repetitions = 0;
@@ -739,6 +741,8 @@ int main(int argc, char** argv) {
         quick = true;
       } else if (arg == "--example") {
         only_example = true;
+      } else if (arg == "--suite") {
+        only_suite = true;
       } else if (arg == "--stable") {
         only_stable = std::stoul(value());
         if (only_stable < 3) throw std::invalid_argument("--stable is at least 3");
@@ -759,12 +763,13 @@ int main(int argc, char** argv) {
       } else if (arg == "--part") {
         part_path = value();
       } else if (arg == "--help" || arg == "-h") {
-        std::cout << "Usage: bench_fence [--quick] [--example] [--stable N] [--max-fences M] [--repetitions R]\n"
+        std::cout << "Usage: bench_fence [--quick] [--example] [--suite] [--stable N] [--max-fences M] [--repetitions R]\n"
                      "                   [--timeout S] [--jitter J] [--no-guard] [--part FILE]\n"
                      "Times design_fences on seed 000's example part, a seeded suite of 31 random parts with 2 to 7\n"
                      "stable edges and near-regular polygons with 10 to 1000 stable edges; prints a Markdown section.\n"
                      "  --quick          example, 5 suite parts, N = 10 and 20, one repetition (a smoke run)\n"
                      "  --example        only seed 000's example part; prints one line\n"
+                     "  --suite          only the random suite; prints one line\n"
                      "  --stable N       only the near-regular polygon with N stable edges; prints one line\n"
                      "  --max-fences M   with --stable: Fence_options::max_fences (default 64)\n"
                      "  --repetitions R  at most R runs per design (default 11; 21 for the example part)\n"
@@ -784,6 +789,23 @@ int main(int argc, char** argv) {
 
   const std::string load_before = load_average();
   try {
+    if (only_suite) {
+      const int repetitions = only_repetitions ? only_repetitions : 11;
+      const Suite_result suite = run_suite(31, repetitions);
+      std::vector<double> times;
+      double searches = 0;
+      for (const auto& r : suite.runs)
+        if (has_statistics(r)) {
+          times.push_back(r.seconds);
+          searches += static_cast<double>(r.statistics.searches);
+        }
+      std::cout << "random suite: " << suite.runs.size() << " parts, " << times.size() << " designed or no design, design (ms) mean "
+                << milliseconds(mean(times)) << ", median " << milliseconds(median(times)) << ", slowest "
+                << (times.empty() ? "–" : milliseconds(*std::max_element(times.begin(), times.end()))) << " (medians of "
+                << repetitions << "), " << fixed(searches / static_cast<double>(std::max<std::size_t>(times.size(), 1)), 1)
+                << " searches per part\n";
+      return 0;
+    }
     if (only_stable != 0 || only_example) {
       const Analysed analysed = analyse(only_example ? example_part(part_path) : near_regular(only_stable), 1);
       partfeed::Fence_options options;

@@ -125,6 +125,7 @@ fence_detail::Search_problem search_problem(const Design_context& context, int s
   fence_detail::Search_problem problem;
   problem.push = &context.push;
   problem.belt = &context.belt;
+  problem.angles = fence_detail::make_angle_tables(context.push, context.belt);
   const std::size_t n = context.push.size();
   if (context.options.final_edge) {
     problem.final_basins = {static_cast<std::size_t>(*context.options.final_edge - 1)};
@@ -169,25 +170,6 @@ std::string no_design_reason(const Design_context& context, double base_threshol
   return reason;
 }
 
-// The smallest tolerance or tail margin along a path of states, with the
-// margins of every edge its state arcs hold (the search's own bound).
-double path_quality(const Design_context& context, const std::vector<Arc_state>& path) {
-  const std::vector<Fence> fences = fences_from_path(context, path);
-  const auto& stable = context.push.stable_orientations();
-  const std::size_t n = stable.size();
-  double quality = 360.0;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    quality = std::min(quality, fences[i].tolerance_degrees);
-    if (context.belt.push_plan || n == 1) continue;
-    const std::size_t count = i == 0 ? n : path[i].length;
-    for (std::size_t k = 0; k < count; ++k) {
-      const auto& s = stable[(path[i].start + k) % n];
-      quality = std::min(quality, fences[i].wall == Wall::left ? s.margin_ccw_degrees : s.margin_cw_degrees);
-    }
-  }
-  return quality;
-}
-
 // No design can beat this: the first fence sees every edge, and every
 // fence's tolerance is at most half its wall's range.
 double quality_upper_bound(const Design_context& context) {
@@ -202,6 +184,11 @@ double quality_upper_bound(const Design_context& context) {
   }
   return best_wall;
 }
+
+// Far above the rounding of a search's tolerances and margins (below 1e-12
+// degrees) and of its exact threshold (1e-12 degrees), far below any
+// optimisation precision that matters.
+constexpr double failed_value_slack_degrees = 1e-9;
 
 Fence_design design_with_symmetry(const Design_context& context, int symmetry_order) {
   Fence_design design;
@@ -224,16 +211,30 @@ Fence_design design_with_symmetry(const Design_context& context, int symmetry_or
   // so it never looks deeper; reaching a limit there means "not reached".
   fence_detail::Search_problem bisection_problem = problem;
   bisection_problem.max_fences = shortest;
-  double feasible = std::max(base_threshold, path_quality(context, best.fences));
+  double feasible = std::max(base_threshold, fence_detail::path_quality_degrees(problem, best.fences));
   double infeasible = quality_upper_bound(context) + options.optimisation_precision_degrees;
+  // After a failed bisection step that followed a successful one, the next
+  // step asks for any design better than the best found so far: when none
+  // exists, that design is optimal and the bisection ends at once.
+  bool improved_since_probe = false, probe_best = false;
   while (infeasible - feasible > options.optimisation_precision_degrees) {
-    const double middle = 0.5 * (feasible + infeasible);
+    const bool probe = probe_best;
+    probe_best = false;
+    const double middle = probe ? feasible + failed_value_slack_degrees : 0.5 * (feasible + infeasible);
     auto outcome = counted_search(bisection_problem, middle, design.statistics);
     if (outcome.found && outcome.fences.size() == shortest) {
-      feasible = std::max(middle, path_quality(context, outcome.fences));
+      feasible = std::max(middle, fence_detail::path_quality_degrees(problem, outcome.fences));
       best = std::move(outcome);
+      if (!probe) improved_since_probe = true;
     } else {
-      infeasible = middle;
+      // The failed search would have run the same at every threshold above
+      // the largest tolerance or margin it found not above `middle`, so no
+      // shortest design has a smallest tolerance or margin above that value
+      // either (a tighter bound than `middle`; the slack covers rounding).
+      const double bound = outcome.largest_failed_value_degrees + failed_value_slack_degrees;
+      infeasible = bound < middle - 1e-10 ? std::max(bound, feasible) : middle;
+      probe_best = improved_since_probe;
+      improved_since_probe = false;
     }
   }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -93,6 +94,13 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
   if (fences.empty()) return fail("the design has no fences");
 
   const double required = std::max(options.tail_lag_degrees, options.min_tolerance_degrees);
+  // Each wall's limits, made once (exact directions from decimal degrees).
+  std::optional<Wall_limits> left_limits, right_limits;
+  auto limits_for = [&](Wall wall) -> const Wall_limits& {
+    std::optional<Wall_limits>& limits = wall == Wall::left ? left_limits : right_limits;
+    if (!limits) limits = limits_of(wall, options);
+    return *limits;
+  };
   // Walls and ranges.
   for (const Fence& fence : fences) {
     const std::string name = "fence " + std::to_string(fence.index);
@@ -112,7 +120,7 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
     if (wall != fence.wall)
       return fail(name + ": push direction " + degrees_text(fence.push_direction.degrees()) + " degrees belongs to the " +
                   wall_name(wall) + " wall, not the " + wall_name(fence.wall) + " wall");
-    const Wall_limits limits = limits_of(wall, options);
+    const Wall_limits& limits = limits_for(wall);
     const bool within = exact_setting ? Direction::is_strictly_between(limits.low, fence.push_direction, limits.high)
                                       : inside_range(fence.admissible_low, fence.admissible_high, limits.low, limits.high);
     if (!within)
@@ -132,7 +140,7 @@ Fence_verification verify_fence_design(const Push_function& push, const std::vec
   for (std::size_t i = 1; i < fences.size(); ++i) {
     const Fence& fence = fences[i];
     const Fence& previous = fences[i - 1];
-    const Direction exit = options.unconstrained ? previous.push_direction : limits_of(previous.wall, options).exit;
+    const Direction exit = options.unconstrained ? previous.push_direction : limits_for(previous.wall).exit;
     std::set<std::size_t> next;
     for (std::size_t j : resting) {
       const Direction& s = push.stable_orientations()[j].contact_normal;

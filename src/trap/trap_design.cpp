@@ -63,11 +63,21 @@ class Shift_search {
 
   // The same over `others` only (plus the preferred orientation): refining a
   // shift needs only the orientations that can be the strongest near it.
+  // Branch and bound: the table's linear interpolation is within half the
+  // slack of F_safe everywhere, so once the strongest found exceeds an
+  // orientation's tabled value by more than that, it cannot be overtaken.
   Shift_values direct(double shift, const std::vector<std::size_t>& others) const {
     Shift_values v;
     v.preferred = safe_(alphas_[preferred_] + shift);
+    std::vector<std::pair<double, std::size_t>> by_table;
+    by_table.reserve(others.size());
     for (std::size_t j : others)
-      if (j != preferred_) v.strongest_other = std::max(v.strongest_other, safe_(alphas_[j] + shift));
+      if (j != preferred_) by_table.push_back({from_table(alphas_[j] + shift), j});
+    std::sort(by_table.begin(), by_table.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [tabled, j] : by_table) {
+      if (tabled + 0.5 * slack_ < v.strongest_other) break;
+      v.strongest_other = std::max(v.strongest_other, safe_(alphas_[j] + shift));
+    }
     return v;
   }
 
@@ -122,9 +132,19 @@ class Shift_search {
   }
 
   bool feeds(double shift, double width) const { return feeds(shift, width, all_); }
+  // Whether the cut of `width` feeds at `shift`, evaluating only the
+  // orientations whose tabled safe width comes within half the slack of it.
   bool feeds(double shift, double width, const std::vector<std::size_t>& others) const {
-    const Shift_values v = direct(shift, others);
-    return v.preferred >= width && v.strongest_other < width;
+    if (safe_(alphas_[preferred_] + shift) < width) return false;
+    std::vector<std::pair<double, std::size_t>> by_table;
+    for (std::size_t j : others) {
+      const double tabled = from_table(alphas_[j] + shift);
+      if (j != preferred_ && tabled + 0.5 * slack_ >= width) by_table.push_back({tabled, j});
+    }
+    std::sort(by_table.begin(), by_table.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& entry : by_table)
+      if (safe_(alphas_[entry.second] + shift) >= width) return false;
+    return true;
   }
 
   bool feeds_on_table(double shift, double width) const {
@@ -349,7 +369,11 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
 
   // Best lead first.
   std::vector<std::pair<double, Shift_values>> ranked;
-  for (double shift : candidates) ranked.push_back({shift, search.direct(shift)});
+  // Against every orientation that can be the strongest at the shift: those
+  // within twice the slack of the table's strongest there (no other can
+  // reach the strongest's true safe width).
+  auto lead_at = [&](double shift) { return search.direct(shift, search.rivals(shift, 2 * interpolation_slack)); };
+  for (double shift : candidates) ranked.push_back({shift, lead_at(shift)});
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.second.lead() > b.second.lead(); });
 
@@ -358,7 +382,6 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   if (!(best.lead() > lead_resolution * scale)) {
     design.reason = No_trap_reason::no_separating_shift;
     design.best_shortfall = best.lead();
-    for (auto& o : design.orientations) o.safe_width = safe(o.alpha_degrees + ranked.front().first);
     std::ostringstream out;
     out << "no " << (options.gap_only ? "gap (phi = 90 degrees)" : "allowed cut angle")
         << " gives " << orientation_name(preferred) << " a wider safe width than every other orientation; at the best, phi = "
@@ -387,7 +410,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
       // that both tolerances are useful, and the width at the middle of its
       // range there.
       const double middle = 0.5 * (shift_low + shift_high);
-      const Shift_values at_middle = search.direct(middle);
+      const Shift_values at_middle = lead_at(middle);
       if (at_middle.lead() > lead_resolution * scale) {
         shift = middle;
         set_width(at_middle);
@@ -429,10 +452,22 @@ void validate(const Trap_options& options, const Push_function& push) {
     throw Invalid_option("the minimum trap angle must lie in [0, 90) degrees");
 }
 
+namespace {
+
+// For a cut angle that separates nothing, the safe widths at the best one.
+Trap_design with_widths_at_best_phi(Trap_design design, const Safe_function& safe) {
+  if (design.reason == No_trap_reason::no_separating_shift)
+    for (auto& o : design.orientations) o.safe_width = safe(o.alpha_degrees + 90 - design.trap.phi_degrees);
+  return design;
+}
+
+}  // namespace
+
 Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,
                                    const Trap_options& options) {
   validate(options, push);
-  if (options.orientation != 0) return design_for(part, push, safe, options.orientation, options);
+  if (options.orientation != 0)
+    return with_widths_at_best_phi(design_for(part, push, safe, options.orientation, options), safe);
 
   // The most probable orientation that some trap feeds.
   std::vector<std::size_t> order(push.size());
@@ -448,7 +483,7 @@ Trap_design design_guillotine_trap(const Part& part, const Push_function& push, 
   }
   if (first.reason != No_trap_reason::single_orientation)
     first.message = "no stable orientation can be fed; the most probable, " + first.message;
-  return first;
+  return with_widths_at_best_phi(std::move(first), safe);
 }
 
 }  // namespace partfeed

@@ -41,6 +41,7 @@
 
 #include "bench_outlines.h"
 #include "machine.h"
+#include "median_timing.h"
 #include "partfeed/convex_hull.h"
 #include "partfeed/errors.h"
 #include "partfeed/part.h"
@@ -53,7 +54,6 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using partfeed::bench::Outline;
 
 
@@ -75,33 +75,10 @@ struct Result {
   double total() const { return seconds[parse_stage] + seconds[part_stage] + seconds[push_stage]; }  // the hull is inside Part
 };
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
-}
-
-// Wall and processor time over every timed run: wall time well above
-// processor time means other programs competed for the CPU.
-double total_wall_seconds = 0;
-double total_cpu_seconds = 0;
-
-// Median wall time of `timed`, run `repetitions` times; `prepare` runs before
-// each repetition, off the clock.
+partfeed::bench::Timing_totals totals;
 
 double median_seconds(int repetitions, const std::function<void()>& prepare, const std::function<void()>& timed) {
-  std::vector<double> times;
-  for (int r = 0; r < repetitions; ++r) {
-    prepare();
-    const std::clock_t cpu_start = std::clock();
-    const auto start = Clock::now();
-    timed();
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    total_cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    total_wall_seconds += wall;
-    times.push_back(wall);
-  }
-  return median(times);
+  return partfeed::bench::median_seconds(totals, repetitions, prepare, timed);
 }
 
 Result measure(const Outline& outline, int repetitions) {
@@ -229,12 +206,12 @@ void print_report(const std::vector<Result>& results, const std::vector<std::siz
     out << (i ? ", " : "") << repetitions[i] << " run" << (repetitions[i] == 1 ? "" : "s") << " at "
         << power_of_ten(sizes[i]);
   out << " vertices; wall-clock times in milliseconds.\n";
-  if (total_wall_seconds > 1.2 * total_cpu_seconds) {
+  if (totals.machine_was_busy()) {
     char text[160];
     std::snprintf(text, sizeof(text),
                   "- **Busy machine**: the timed runs took %.0f%% more wall-clock time than processor time; "
                   "the figures are inflated.\n",
-                  100.0 * (total_wall_seconds / total_cpu_seconds - 1.0));
+                  totals.excess_percent());
     out << text;
   }
   out << "\n";

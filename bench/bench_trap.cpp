@@ -24,6 +24,7 @@
 
 #include "bench_outlines.h"
 #include "machine.h"
+#include "median_timing.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
@@ -37,25 +38,11 @@
 namespace {
 
 using namespace partfeed;
-using Clock = std::chrono::steady_clock;
 
-double total_wall_seconds = 0, total_cpu_seconds = 0;
+bench::Timing_totals totals;
 
-// Median wall time of `timed` over `repetitions` runs, `prepare` off the clock.
 double median_seconds(int repetitions, const std::function<void()>& prepare, const std::function<void()>& timed) {
-  std::vector<double> times;
-  for (int r = 0; r < repetitions; ++r) {
-    prepare();
-    const std::clock_t cpu_start = std::clock();
-    const auto start = Clock::now();
-    timed();
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    total_cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    total_wall_seconds += wall;
-    times.push_back(wall);
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  return bench::median_seconds(totals, repetitions, prepare, timed);
 }
 
 struct Row {
@@ -181,8 +168,8 @@ int main(int argc, char** argv) {
   out << "- Date: " << bench::utc_date() << "\n";
   out << "- Command: `" << command << "`\n";
   out << "- Median of 5 runs up to 10^3 vertices, 3 at 10^4, 1 at 10^5; wall-clock milliseconds.\n";
-  if (total_wall_seconds > 1.2 * total_cpu_seconds)
-    out << "- **Busy machine**: the timed runs took " << static_cast<int>(100 * (total_wall_seconds / total_cpu_seconds - 1))
+  if (totals.machine_was_busy())
+    out << "- **Busy machine**: the timed runs took " << static_cast<int>(totals.excess_percent())
         << "% more wall-clock time than processor time; the figures are inflated.\n";
   out << "\nColumns: *build* is `Safe_function`'s constructor (exact star hull, support cones); *F_safe* one "
          "evaluation at one orientation; *table* its "

@@ -19,6 +19,7 @@
 #include "partfeed/part.h"
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
+#include "small_part.h"
 
 namespace {
 
@@ -30,18 +31,10 @@ constexpr std::size_t max_vertices = 64;
 constexpr std::size_t max_coordinate_bits = 256;
 constexpr std::size_t max_states = 20'000;
 
-[[noreturn]] void finding(const std::string& what) {
-  std::fprintf(stderr, "fuzz_fence_design: %s\n", what.c_str());
-  std::abort();
-}
+[[noreturn]] void finding(const std::string& what) { partfeed::fuzz::report_finding("fuzz_fence_design", what); }
 
 void design(const std::string& text) {
-  partfeed::Part_limits limits;
-  limits.max_vertices = max_vertices;
-  limits.max_coordinate_bits = max_coordinate_bits;
-  partfeed::Part_description description = partfeed::parse_part_text(text, "fuzz input", limits);
-  const partfeed::Part part(std::move(description.vertices), std::move(description.center_of_mass),
-                            std::move(description.name), limits);
+  const partfeed::Part part = partfeed::fuzz::read_small_part(text, max_vertices, max_coordinate_bits);
   const partfeed::Push_function push(part);
 
   partfeed::Fence_options options;

@@ -95,7 +95,8 @@ struct Trap_design {
   std::string message;                     // no_trap: why, in a sentence
   int parallel_to = 0;                     // parallel_stable_edges: the other orientation
   // no_separating_shift: at the best phi, the preferred orientation's safe
-  // width minus the largest other one (<= 0): how far short it falls.
+  // width minus the largest other one, capped at 0 (leads below 1e-6 of the
+  // part's diameter count as ties): how far short it falls.
   double best_shortfall = 0;
   bool verified = false;                   // the brute-force sweep confirmed the design
   // Orientations that the seed's rule rejects but the physical rule carries
@@ -104,14 +105,26 @@ struct Trap_design {
 };
 
 // Designs the trap. Precondition: `safe` and `push` were built from `part`.
-// Throws Invalid_option for bad options (see validate). Throws
-// std::logic_error if the independent check rejects the design (a bug).
+// Throws Invalid_option for bad options (see validate), Limit_exceeded for a
+// part more than 10^6 times as long as it is wide (its safe widths are beyond
+// double precision), and std::logic_error if the independent check rejects
+// every candidate design (a bug in one of the two models).
+//
+// Completeness: the search proves, from F_safe's Lipschitz bound and its
+// table, that no cut angle it did not examine closely can lead by more
+// than the best found; it examines down to 1/64 of a table step (0.004
+// degrees) and within 20,000 evaluations per orientation (the message says
+// when that budget cut the search short). Leads below 1e-6 of the part's
+// diameter count as ties. The reported range of phi is proved to feed
+// throughout, with the same bounds.
 Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,
                                    const Trap_options& options = {});
 
 // The independent check of a trap T(phi, width) for a part: for every stable
 // orientation, whether it passes under both rules (brute-force sweep in the
-// track frame) and the sweep's bounds on its safe width.
+// track frame) and the sweep's bounds on its safe width (its `safe_width` is
+// the sweep's lower bound). Precondition: 0 < phi_degrees < 180, width >= 0
+// (else std::invalid_argument).
 struct Trap_check {
   std::vector<Trap_orientation> orientations;
   bool feeds(int preferred) const;  // preferred passes, every other falls (support-segment rule)

@@ -35,8 +35,9 @@ enum class Safe_bound_kind {
 
 // A support cone: the support segments whose end points lie on one pair of
 // opposite star-hull edges. Edges are 0-based indices into Part::vertices()
-// (edge i runs from vertex i to vertex i + 1); -1 when that side of C meets
-// no boundary (C outside the part, in a notch).
+// (edge i runs from vertex i to vertex i + 1; Part::input_indices() maps
+// them to the input, which is how describe() names them); -1 when that side
+// of C meets no boundary (C outside the part, in a notch).
 struct Support_cone_edges {
   long ahead_edge = -1;   // the edge at the chord's end that points along +x
   long behind_edge = -1;  // the edge at its other end
@@ -44,7 +45,9 @@ struct Support_cone_edges {
 
 struct Safe_bound {
   Safe_bound_kind kind = Safe_bound_kind::fall_forward;
-  std::size_t hull_vertex = 0;     // fall_forward / fall_backward: 0-based index into Part::hull()
+  // fall_forward / fall_backward: 0-based index into Part::hull() (which
+  // starts from the lowest point); the rearmost or frontmost hull vertex.
+  std::size_t hull_vertex = 0;
   // topple: the cone; topple_between: the cone reaching behind C (both edges -1 when the bound is set just
   // behind C, by the segments that reach behind C at all)
   Support_cone_edges cone;
@@ -78,7 +81,8 @@ class Safe_function {
   // rays from C cross the boundary a bounded number of times.
   explicit Safe_function(const Part& part);
 
-  // F_safe at alpha (degrees, any value) and what bounds it: O(n log n).
+  // F_safe at alpha (degrees, any finite value) and what bounds it:
+  // O(n log n). Throws std::invalid_argument for a non-finite alpha.
   Safe_value at(double alpha_degrees) const;
   double operator()(double alpha_degrees) const { return at(alpha_degrees).width; }
 
@@ -97,7 +101,9 @@ class Safe_function {
   // The star hull's boundary, counter-clockwise, part frame (C at the origin).
   std::vector<std::array<double, 2>> star_hull_outline() const;
 
-  // A sentence naming the feature, e.g. "hull vertex 3 falls forward".
+  // A sentence naming the feature, e.g. "falls forward: hull vertex 3
+  // (1000, 0) is the part's front" (hull vertices as in Part::hull(), edges
+  // by their input vertices, e.g. "edge 4-5").
   std::string describe(const Safe_bound& bound) const;
 
   struct Impl;

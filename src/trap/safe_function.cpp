@@ -3,6 +3,7 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 #include "trap/safe_width.h"
 #include "trap/star_hull.h"
@@ -168,7 +169,10 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
   impl_->vertex_count = part.vertices().size();
 }
 
-Safe_value Safe_function::at(double alpha_degrees) const { return impl_->evaluate(alpha_degrees); }
+Safe_value Safe_function::at(double alpha_degrees) const {
+  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function::at: the orientation is not finite");
+  return impl_->evaluate(alpha_degrees);
+}
 
 const std::vector<double>& Safe_function::samples() const {
   std::call_once(impl_->samples_built, [this] { impl_->build_samples(); });
@@ -206,16 +210,24 @@ std::string Safe_function::describe(const Safe_bound& bound) const {
     out << "edge " << impl.input_indices[i] << "-" << impl.input_indices[(i + 1) % impl.vertex_count];
     return out.str();
   };
+  auto vertex_name = [&](std::size_t hull_vertex) {
+    std::ostringstream name;
+    const Rational_point& v = impl.exact_hull[hull_vertex];
+    name << "(" << v.x.get_d() << ", " << v.y.get_d() << ")";
+    return name.str();
+  };
   auto cone_name = [&](const Support_cone_edges& cone) {
     return "the support cone between " + edge_name(cone.ahead_edge) + " and " + edge_name(cone.behind_edge);
   };
   std::ostringstream out;
   switch (bound.kind) {
     case Safe_bound_kind::fall_forward:
-      out << "falls forward: hull vertex " << bound.hull_vertex << " is the part's front";
+      out << "falls forward: hull vertex " << bound.hull_vertex << " " << vertex_name(bound.hull_vertex)
+          << " is the part's front";
       break;
     case Safe_bound_kind::fall_backward:
-      out << "falls backward: hull vertex " << bound.hull_vertex << " is the part's rear";
+      out << "falls backward: hull vertex " << bound.hull_vertex << " " << vertex_name(bound.hull_vertex)
+          << " is the part's rear";
       break;
     case Safe_bound_kind::topple:
       out << "topples: the shortest chord of " << cone_name(bound.cone);

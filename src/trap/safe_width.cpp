@@ -95,7 +95,10 @@ Reaches reaches_at(const std::vector<Support_cone>& cones, double alpha) {
 struct Best {
   Safe_width result;
   void offer(double width, Bound_kind kind, std::size_t behind, std::size_t ahead) {
-    if (width < result.width - 1e-9 * std::fabs(result.width)) result = {width, kind, behind, ahead};
+    if (width < result.width - 1e-9 * std::fabs(result.width))
+      result = {width, kind, behind, ahead};
+    else
+      result.width = std::min(result.width, width);  // the value is always the least; only the label is kept
   }
 };
 

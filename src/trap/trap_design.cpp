@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -21,9 +23,12 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846264338327950;
 constexpr double degree = pi / 180;
-// Shifts whose lead is below this fraction of the part's largest safe width
-// cannot be told from a tie by the evaluation (doubles on exact structure).
-constexpr double lead_resolution = 1e-9;
+// Leads below this fraction of the part's diameter are ties: below what the
+// brute-force check resolves, and of no use in a workshop.
+constexpr double lead_resolution = 1e-6;
+// Direct evaluations of F_safe the search over shifts may spend on one
+// orientation before it settles for what it has found.
+constexpr std::size_t max_search_evaluations = 20000;
 constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve
 // with room for the search's and the check's tolerances.
@@ -48,55 +53,51 @@ struct Shift_values {
   double lead() const { return preferred - strongest_other; }
 };
 
+// The search over shifts s = 90 - phi for one preferred orientation. Every
+// decision it takes rests on one fact: F_safe is Lipschitz with constant 2 r
+// per radian (r the largest distance from C to the hull), because turning
+// the part by t moves every support segment's reaches by at most r t, and
+// the widest gap the reaches admit by at most twice that. Hence
+// - the table's linear interpolation (step h) is within r h of F_safe
+//   everywhere ("half the slack", slack = 2 r h);
+// - on [a, b] (length d radians) F_safe lies within
+//   [(F(a) + F(b)) / 2 - r d, (F(a) + F(b)) / 2 + r d];
+// - a lead, the difference of two such functions, moves by at most 4 r per
+//   radian.
 class Shift_search {
  public:
-  // `slack`: a bound on how far F_safe can be from the table's linear
-  // interpolation within a step of a sample (see design_for).
-  Shift_search(const Safe_function& safe, std::vector<double> alphas, std::size_t preferred, double slack)
-      : safe_(safe), table_(safe.samples()), alphas_(std::move(alphas)), preferred_(preferred), slack_(slack),
-        all_(alphas_.size()) {
-    for (std::size_t j = 0; j < all_.size(); ++j) all_[j] = j;
+  Shift_search(const Safe_function& safe, std::vector<double> alphas, std::size_t preferred, double radius)
+      : safe_(safe),
+        table_(safe.samples()),
+        alphas_(std::move(alphas)),
+        preferred_(preferred),
+        radius_(radius),
+        slack_(2 * radius * Safe_function::sample_step_degrees() * degree) {}
+
+  double slack() const { return slack_; }
+
+  // F_safe of orientation j at the shift, directly (memoised: the searches
+  // come back to the same shifts).
+  double value(std::size_t j, double shift) const {
+    const auto key = std::make_pair(j, shift);
+    const auto found = memo_.find(key);
+    if (found != memo_.end()) return found->second;
+    ++evaluations_;
+    return memo_[key] = safe_(alphas_[j] + shift);
   }
+  std::size_t evaluations() const { return evaluations_; }
 
-  // F_safe evaluated directly at every orientation.
-  Shift_values direct(double shift) const { return direct(shift, all_); }
-
-  // The same over `others` only (plus the preferred orientation): refining a
-  // shift needs only the orientations that can be the strongest near it.
-  // Branch and bound: the table's linear interpolation is within half the
-  // slack of F_safe everywhere, so once the strongest found exceeds an
-  // orientation's tabled value by more than that, it cannot be overtaken.
-  Shift_values direct(double shift, const std::vector<std::size_t>& others) const {
+  // The lead at the shift against every other orientation, by branch and
+  // bound: in order of their tabled safe widths, stopping once no other can
+  // reach the strongest found (the table is within half the slack).
+  Shift_values direct(double shift) const {
     Shift_values v;
-    v.preferred = safe_(alphas_[preferred_] + shift);
-    std::vector<std::pair<double, std::size_t>> by_table;
-    by_table.reserve(others.size());
-    for (std::size_t j : others)
-      if (j != preferred_) by_table.push_back({from_table(alphas_[j] + shift), j});
-    std::sort(by_table.begin(), by_table.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& [tabled, j] : by_table) {
+    v.preferred = value(preferred_, shift);
+    for (const auto& [tabled, j] : others_by_table(shift)) {
       if (tabled + 0.5 * slack_ < v.strongest_other) break;
-      v.strongest_other = std::max(v.strongest_other, safe_(alphas_[j] + shift));
+      v.strongest_other = std::max(v.strongest_other, value(j, shift));
     }
     return v;
-  }
-
-  // The orientations whose tabled safe width near `shift` comes within
-  // `slack` of the strongest other one: the only ones that can be strongest
-  // within a table step of it.
-  std::vector<std::size_t> rivals(double shift, double slack) const {
-    const double step = Safe_function::sample_step_degrees();
-    std::vector<double> reach(alphas_.size(), 0);
-    double strongest = 0;
-    for (std::size_t j = 0; j < alphas_.size(); ++j) {
-      if (j == preferred_) continue;
-      for (double d : {-step, 0.0, step}) reach[j] = std::max(reach[j], from_table(alphas_[j] + shift + d));
-      strongest = std::max(strongest, reach[j]);
-    }
-    std::vector<std::size_t> out;
-    for (std::size_t j = 0; j < alphas_.size(); ++j)
-      if (j != preferred_ && reach[j] >= strongest - slack) out.push_back(j);
-    return out;
   }
 
   Shift_values interpolated(double shift) const {
@@ -111,96 +112,88 @@ class Shift_search {
     return v;
   }
 
-  // The shift in [low, high] with the largest direct lead, by golden-section
-  // search over `others` (the lead is continuous but not unimodal, so this
-  // finds the best shift of the neighbourhood).
-  double refine(double low, double high, const std::vector<std::size_t>& others) const {
+  // The shift in [low, high] with the largest direct lead by golden-section
+  // search (the lead is continuous but not unimodal: the best shift of the
+  // neighbourhood).
+  double refine(double low, double high) const {
     const double ratio = 0.5 * (std::sqrt(5.0) - 1);
     double a = low, b = high;
     double c = b - ratio * (b - a), d = a + ratio * (b - a);
-    double fc = direct(c, others).lead(), fd = direct(d, others).lead();
+    double fc = direct(c).lead(), fd = direct(d).lead();
     for (int i = 0; i < golden_iterations; ++i) {
       if (fc > fd) {
         b = d, d = c, fd = fc;
-        c = b - ratio * (b - a), fc = direct(c, others).lead();
+        c = b - ratio * (b - a), fc = direct(c).lead();
       } else {
         a = c, c = d, fc = fd;
-        d = a + ratio * (b - a), fd = direct(d, others).lead();
+        d = a + ratio * (b - a), fd = direct(d).lead();
       }
     }
     return fc > fd ? c : d;
   }
 
-  bool feeds(double shift, double width) const { return feeds(shift, width, all_); }
-  // Whether the cut of `width` feeds at `shift`, evaluating only the
-  // orientations whose tabled safe width comes within half the slack of it.
-  bool feeds(double shift, double width, const std::vector<std::size_t>& others) const {
-    if (safe_(alphas_[preferred_] + shift) < width) return false;
-    std::vector<std::pair<double, std::size_t>> by_table;
-    for (std::size_t j : others) {
-      const double tabled = from_table(alphas_[j] + shift);
-      if (j != preferred_ && tabled + 0.5 * slack_ >= width) by_table.push_back({tabled, j});
+  // Whether the cut of `width` feeds at every shift in [a, b]: the preferred
+  // orientation's safe width is at least `width` there and every other's is
+  // below it, proved from the table where it has room to spare and from
+  // direct values at a and b otherwise.
+  bool feeds_throughout(double a, double b, double width) const {
+    const double d = std::fabs(b - a) * degree;
+    const double table_error = 0.5 * slack_;
+    auto lower = [&](std::size_t j) {
+      const double tabled = min_on_table(j, a, b) - table_error;
+      if (tabled >= width) return tabled;
+      return 0.5 * (value(j, a) + value(j, b)) - radius_ * d;
+    };
+    if (lower(preferred_) < width) return false;
+    for (std::size_t j = 0; j < alphas_.size(); ++j) {
+      if (j == preferred_ || max_on_table(j, a, b) + table_error < width) continue;
+      if (0.5 * (value(j, a) + value(j, b)) + radius_ * d >= width) return false;
     }
-    std::sort(by_table.begin(), by_table.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& entry : by_table)
-      if (safe_(alphas_[entry.second] + shift) >= width) return false;
     return true;
   }
 
-  bool feeds_on_table(double shift, double width) const {
-    const Shift_values v = interpolated(shift);
-    return v.preferred >= width && v.strongest_other < width;
-  }
-
-  // From a shift that feeds, the end of its feeding interval toward `limit`:
-  // walked on the table in sample steps to the first step that the table
-  // says does not feed, confirmed directly, then bisected directly between
-  // it and the last shift confirmed to feed.
+  // From a shift where the cut feeds, the farthest shift toward `limit` up
+  // to which it provably feeds throughout: walked in table steps, and the
+  // first step that cannot be proved halved down to `range_end_precision`.
+  // Conservative: where an orientation comes within rounding of the width,
+  // the range stops there.
   double feeding_end(double shift, double width, double limit) const {
     const double step = Safe_function::sample_step_degrees() * (limit > shift ? 1 : -1);
-    double confirmed = shift, at = shift;
+    double at = shift;
     for (;;) {
       double next = at + step;
       if ((step > 0 && next > limit) || (step < 0 && next < limit)) next = limit;
-      if (next == at) return feeds(at, width, near(at, at, width)) ? at : bisect(confirmed, at, width);
+      if (next == at) return at;
+      if (!feeds_throughout(at, next, width)) return proved_prefix_end(at, next, width);
       at = next;
-      if (feeds_on_table(at, width)) continue;
-      if (feeds(at, width, near(at, at, width))) {
-        confirmed = at;
-        continue;
-      }
-      return bisect(confirmed, at, width);
     }
-  }
-
-  // The orientations other than the preferred one whose tabled safe width
-  // comes within the slack of `width` between shifts a and b (widened by a
-  // step): no other can reach the width there.
-  std::vector<std::size_t> near(double a, double b, double width) const {
-    const double step = Safe_function::sample_step_degrees();
-    std::vector<std::size_t> others;
-    for (std::size_t j = 0; j < alphas_.size(); ++j) {
-      if (j == preferred_) continue;
-      double reach = 0;
-      for (double s : {std::min(a, b) - step, a, b, std::max(a, b) + step})
-        reach = std::max(reach, from_table(alphas_[j] + s));
-      if (reach >= width - slack_) others.push_back(j);
-    }
-    return others;
-  }
-
-  // A boundary between a shift that feeds and one that does not, bisected
-  // over the orientations that can reach the width near the bracket.
-  double bisect(double good, double bad, double width) const {
-    const std::vector<std::size_t> others = near(good, bad, width);
-    while (std::fabs(bad - good) > range_end_precision) {
-      const double middle = 0.5 * (good + bad);
-      (feeds(middle, width, others) ? good : bad) = middle;
-    }
-    return good;
   }
 
  private:
+  // [a, b] cannot be proved to feed as a whole: the end of the longest
+  // prefix [a, c] that can, to within `range_end_precision`.
+  double proved_prefix_end(double a, double b, double width) const {
+    while (std::fabs(b - a) > range_end_precision) {
+      const double middle = 0.5 * (a + b);
+      if (!feeds_throughout(a, middle, width)) {
+        b = middle;
+        continue;
+      }
+      if (feeds_throughout(middle, b, width)) return b;
+      a = middle;
+    }
+    return a;
+  }
+
+  std::vector<std::pair<double, std::size_t>> others_by_table(double shift) const {
+    std::vector<std::pair<double, std::size_t>> by_table;
+    by_table.reserve(alphas_.size());
+    for (std::size_t j = 0; j < alphas_.size(); ++j)
+      if (j != preferred_) by_table.push_back({from_table(alphas_[j] + shift), j});
+    std::sort(by_table.begin(), by_table.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    return by_table;
+  }
+
   double from_table(double alpha) const {
     const double step = Safe_function::sample_step_degrees();
     double u = std::fmod(alpha, 180.0) / step;
@@ -210,12 +203,32 @@ class Shift_search {
     return table_[i] * (1 - f) + table_[(i + 1) % table_.size()] * f;
   }
 
+  // The interpolated table of orientation j over shifts [a, b]: linear
+  // between samples, so its extremes lie at a, b or a sample in between.
+  template <typename Pick>
+  double extreme_on_table(std::size_t j, double a, double b, Pick pick) const {
+    const double step = Safe_function::sample_step_degrees();
+    const double from = alphas_[j] + std::min(a, b), to = alphas_[j] + std::max(a, b);
+    double result = pick(from_table(from), from_table(to));
+    for (double sample = std::ceil(from / step) * step; sample < to; sample += step)
+      result = pick(result, from_table(sample));
+    return result;
+  }
+  double max_on_table(std::size_t j, double a, double b) const {
+    return extreme_on_table(j, a, b, [](double x, double y) { return std::max(x, y); });
+  }
+  double min_on_table(std::size_t j, double a, double b) const {
+    return extreme_on_table(j, a, b, [](double x, double y) { return std::min(x, y); });
+  }
+
   const Safe_function& safe_;
   const std::vector<double>& table_;
   std::vector<double> alphas_;
   std::size_t preferred_;
+  double radius_;
   double slack_;
-  std::vector<std::size_t> all_;
+  mutable std::map<std::pair<std::size_t, double>, double> memo_;
+  mutable std::size_t evaluations_ = 0;
 };
 
 std::string orientation_name(int index) { return "orientation " + std::to_string(index); }
@@ -303,21 +316,13 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   const double margin_angle = options.min_trap_angle_degrees;
   const double low = options.gap_only ? 0 : margin_angle - 90, high = options.gap_only ? 0 : 90 - margin_angle;
   const bool open_ends = !options.gap_only && margin_angle == 0;
+  // phi = 0 and 180 are not cuts: with open ends the ranges stop short.
+  const double lowest = open_ends ? -90 + 1e-9 : low, highest = open_ends ? 90 - 1e-9 : high;
 
-  double scale = 0;  // the widest safe width of any orientation
-  for (double w : safe.samples()) scale = std::max(scale, w);
-  // F_safe is Lipschitz with constant 2 r (r the largest distance from C to
-  // the hull, per radian): turning the part moves every support segment's
-  // reaches by at most r times the angle, and the widest gap that the down-
-  // closure of the reaches admits by at most twice that. So the table's
-  // linear interpolation errs by at most r h (h its step in radians), and
-  // within half a step of a point where F_safe is known it moves by at most
-  // r h more.
   double radius = 0;
   for (const auto& v : part.hull())
     radius = std::max(radius, std::hypot(Rational(v.x - part.center_of_mass().x).get_d(),
                                          Rational(v.y - part.center_of_mass().y).get_d()));
-  const double interpolation_slack = 2 * radius * Safe_function::sample_step_degrees() * degree;
   // Safe widths are evaluated in doubles: a part far longer than it is
   // wide has features that rounding at its length swamps, and neither the
   // search nor the brute-force check could tell its orientations apart.
@@ -328,71 +333,107 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
         << "evaluates safe widths in double precision and needs a ratio below " << max_aspect_ratio;
     throw Limit_exceeded(out.str());
   }
+  // Leads below this are ties to the evaluation and the brute-force check.
+  const double least_lead = lead_resolution * part.diameter();
+
   std::vector<double> alphas;
   for (const auto& s : stable) alphas.push_back(alpha_of(s));
-  const Shift_search search(safe, alphas, p, interpolation_slack);
-  std::vector<double> candidates;
-  if (options.gap_only) {
-    candidates.push_back(0);
-  } else {
-    // Coarse: every table step, interpolated; keep the best local maxima.
-    const double step = Safe_function::sample_step_degrees();
-    std::vector<std::pair<double, double>> grid;  // (shift, lead)
-    for (double s = low; s <= high + 1e-12; s += step) {
-      const double shift = std::min(s, high);
-      if (open_ends && (shift <= -90 || shift >= 90)) continue;
-      grid.push_back({shift, search.interpolated(shift).lead()});
-    }
-    std::vector<std::pair<double, double>> maxima;
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-      const bool left = i == 0 || grid[i].second >= grid[i - 1].second;
-      const bool right = i + 1 == grid.size() || grid[i].second >= grid[i + 1].second;
-      if (left && right) maxima.push_back(grid[i]);
-    }
-    std::sort(maxima.begin(), maxima.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-    if (maxima.size() > refinement_candidates) maxima.resize(refinement_candidates);
-    for (const auto& m : maxima) {
-      // A lead this far below zero is negative near this sample too, and
-      // one this far below the best cannot overtake it (each of the two
-      // safe widths in a lead errs by up to the slack).
-      if (m.second < -2 * interpolation_slack || m.second < maxima.front().second - 4 * interpolation_slack) continue;
-      const double a = std::max(low, m.first - step), b = std::min(high, m.first + step);
-      // Refined against the orientations close to the strongest near the
-      // sample only: this picks the shift (and phi is then centred in its
-      // range anyway), whose lead is evaluated against all of them.
-      double refined = search.refine(a, b, search.rivals(m.first, 0.5 * interpolation_slack));
-      if (open_ends) refined = std::clamp(refined, -90 + 1e-9, 90 - 1e-9);
-      candidates.push_back(refined);
-    }
-    if (candidates.empty()) candidates.push_back(maxima.front().first);
-  }
+  const Shift_search search(safe, alphas, p, radius);
+  const double slack = search.slack();
 
-  // Best lead first.
+  // Candidate shifts. On the grid of table steps the interpolated lead is
+  // within the slack of the true one, and between grid points the true lead
+  // moves by at most the slack more: an interval whose ends' interpolated
+  // leads are both below least_lead - 2 slack holds no trap. The others are
+  // examined directly, most promising first, halving while the Lipschitz
+  // bound leaves room for a lead above both least_lead and the best found
+  // (branch and bound), to a depth of 1/64 of a step and within a budget of
+  // evaluations (a part whose orientations tie over long stretches would
+  // otherwise be halved everywhere).
+  std::vector<std::pair<double, double>> found;  // (shift, direct lead)
+  bool budget_reached = false;
+  if (options.gap_only) {
+    found.push_back({0.0, search.direct(0).lead()});
+  } else {
+    const double step = Safe_function::sample_step_degrees();
+    std::vector<double> grid;
+    for (double s = low; s <= high + 1e-12; s += step) grid.push_back(std::min(s, high));
+    if (grid.back() < high) grid.push_back(high);
+    grid.front() = lowest;
+    grid.back() = highest;
+    std::vector<double> interpolated;
+    for (double shift : grid) interpolated.push_back(search.interpolated(shift).lead());
+    double best_found = -INFINITY;
+    auto lead_of = [&](double shift) {
+      const double lead = search.direct(shift).lead();
+      found.push_back({shift, lead});
+      best_found = std::max(best_found, lead);
+      return lead;
+    };
+    // An interval is worth halving while its bound exceeds both the least
+    // lead and the best found (branch and bound on the largest lead).
+    auto worth = [&](double bound) { return bound > std::max(least_lead, best_found); };
+    // Most promising intervals first, so that a budget cut leaves the rest.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i + 1 < grid.size(); ++i)
+      if (std::max(interpolated[i], interpolated[i + 1]) + 2 * slack > least_lead) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return std::max(interpolated[x], interpolated[x + 1]) > std::max(interpolated[y], interpolated[y + 1]);
+    });
+    std::function<void(double, double, double, double, int)> examine = [&](double a, double b, double la, double lb,
+                                                                          int depth) {
+      if (!worth(0.5 * (la + lb) + 2 * radius * std::fabs(b - a) * degree) || depth == 6) return;
+      if (search.evaluations() > max_search_evaluations) {
+        budget_reached = true;
+        return;
+      }
+      const double middle = 0.5 * (a + b);
+      const double lm = lead_of(middle);
+      examine(a, middle, la, lm, depth + 1);
+      examine(middle, b, lm, lb, depth + 1);
+    };
+    for (std::size_t i : order) {
+      if (!worth(std::max(interpolated[i], interpolated[i + 1]) + 2 * slack)) continue;
+      const double la = lead_of(grid[i]), lb = lead_of(grid[i + 1]);
+      examine(grid[i], grid[i + 1], la, lb, 0);
+    }
+    if (found.empty()) found.push_back({grid.front(), lead_of(grid.front())});
+    // Polish the best few within the step around them.
+    std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+    const std::size_t polished = std::min<std::size_t>(found.size(), refinement_candidates);
+    for (std::size_t k = 0; k < polished; ++k) {
+      if (found[k].second <= least_lead - slack) break;
+      double refined = search.refine(std::max(low, found[k].first - step), std::min(high, found[k].first + step));
+      refined = std::clamp(refined, lowest, highest);
+      found.push_back({refined, search.direct(refined).lead()});
+    }
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
   std::vector<std::pair<double, Shift_values>> ranked;
-  // Against every orientation that can be the strongest at the shift: those
-  // within twice the slack of the table's strongest there (no other can
-  // reach the strongest's true safe width).
-  auto lead_at = [&](double shift) { return search.direct(shift, search.rivals(shift, 2 * interpolation_slack)); };
-  for (double shift : candidates) ranked.push_back({shift, lead_at(shift)});
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& a, const auto& b) { return a.second.lead() > b.second.lead(); });
+  for (std::size_t k = 0; k < found.size() && ranked.size() < refinement_candidates; ++k)
+    if (ranked.empty() || std::fabs(found[k].first - ranked.back().first) > Safe_function::sample_step_degrees())
+      ranked.push_back({found[k].first, search.direct(found[k].first)});
 
   const Shift_values best = ranked.front().second;
   design.trap.phi_degrees = 90 - ranked.front().first;
-  if (!(best.lead() > lead_resolution * scale)) {
+  if (!(best.lead() > least_lead)) {
     design.reason = No_trap_reason::no_separating_shift;
-    design.best_shortfall = best.lead();
+    design.best_shortfall = std::min(0.0, best.lead());
     std::ostringstream out;
-    out << "no " << (options.gap_only ? "gap (phi = 90 degrees)" : "allowed cut angle")
-        << " gives " << orientation_name(preferred) << " a wider safe width than every other orientation; at the best, phi = "
-        << design.trap.phi_degrees << " degrees, it falls short by " << -best.lead();
+    out << "no " << (options.gap_only ? "gap (phi = 90 degrees)" : "allowed cut angle") << " gives "
+        << orientation_name(preferred)
+        << " a wider safe width than every other orientation; at the best, phi = " << design.trap.phi_degrees
+        << " degrees, it falls short by " << std::max(0.0, -best.lead());
+    if (budget_reached)
+      out << " (the search stopped after " << max_search_evaluations
+          << " evaluations: the orientations nearly tie over long stretches of cut angles)";
     design.message = out.str();
     return design;
   }
 
   std::optional<Trap_design> first_verified;
   for (auto [shift, v] : ranked) {
-    if (!(v.lead() > lead_resolution * scale)) break;
+    if (!(v.lead() > least_lead)) break;
     Trap_design attempt = design;
     Guillotine_trap& trap = attempt.trap;
     double shift_low = shift, shift_high = shift;
@@ -403,19 +444,19 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     };
     set_width(v);
     if (!options.gap_only) {
-      shift_low = search.feeding_end(shift, trap.width, low);
-      shift_high = search.feeding_end(shift, trap.width, high);
+      shift_low = search.feeding_end(shift, trap.width, lowest);
+      shift_high = search.feeding_end(shift, trap.width, highest);
       // The shift of largest lead may sit near an end of its feeding range
       // (or on the allowed limit): set phi at the middle of that range so
       // that both tolerances are useful, and the width at the middle of its
       // range there.
       const double middle = 0.5 * (shift_low + shift_high);
-      const Shift_values at_middle = lead_at(middle);
-      if (at_middle.lead() > lead_resolution * scale) {
+      const Shift_values at_middle = search.direct(middle);
+      if (at_middle.lead() > least_lead) {
         shift = middle;
         set_width(at_middle);
-        shift_low = search.feeding_end(shift, trap.width, low);
-        shift_high = search.feeding_end(shift, trap.width, high);
+        shift_low = search.feeding_end(shift, trap.width, lowest);
+        shift_high = search.feeding_end(shift, trap.width, highest);
       }
     }
     trap.phi_degrees = 90 - shift;

@@ -31,14 +31,15 @@ Designed_part designed_part(std::size_t i) {
   return {std::move(t), std::move(push), std::move(safe)};
 }
 
-// Largest lead of p over the others, at cut angles 1 degree apart, from the
-// sweep's bounds alone (p's lower bound against the others' upper bounds).
+// Largest lead of p over the others, at cut angles half a degree apart over
+// the designer's default range, from the sweep's bounds alone (p's lower
+// bound against the others' upper bounds).
 double brute_force_best_lead(const Designed_part& d, int preferred) {
   const trap_check::Outline outline = sweep_outline(d.t.part);
   trap_check::Sweep_resolution coarse;
   coarse.directions = 360;
   double best = -INFINITY;
-  for (double phi = 1; phi < 180; phi += 1) {
+  for (double phi = default_min_trap_angle_degrees; phi <= 180 - default_min_trap_angle_degrees; phi += 0.5) {
     double others = 0, own = 0;
     for (const auto& s : d.push.stable_orientations()) {
       const double alpha = (270 - s.contact_normal.degrees() + 90 - phi) * degree;
@@ -79,6 +80,12 @@ TEST_CASE("trap designs on random parts pass a fine brute-force sweep", "[trap][
       CHECK(trap.phi_min_degrees <= trap.phi_degrees);
       CHECK(trap.phi_degrees <= trap.phi_max_degrees);
       const trap_check::Outline outline = sweep_outline(d.t.part);
+      // The whole reported range of phi feeds, not only its middle.
+      for (int k = 0; k <= 8; ++k) {
+        const double phi = trap.phi_min_degrees + (trap.phi_max_degrees - trap.phi_min_degrees) * k / 8;
+        INFO("phi " << phi << " in the reported range [" << trap.phi_min_degrees << ", " << trap.phi_max_degrees << "]");
+        CHECK(check_guillotine_trap(d.t.part, d.push, phi, trap.width).feeds(s.index));
+      }
       for (const auto& o : design.orientations) {
         const bool passes = trap_check::sweep_passes_trap(outline, o.alpha_degrees * degree, trap.phi_degrees * degree,
                                                           trap.width, trap_check::Safety_rule::support_segment, fine);
@@ -105,8 +112,9 @@ TEST_CASE("where the designer finds no trap, a brute-force search over cut angle
       if (design.status == Trap_status::designed || design.reason == No_trap_reason::single_orientation) continue;
       ++checked;
       INFO(d.t.description << ", orientation " << s.index << ": " << design.message);
-      // A clear lead: 1% of the part's size, far above the sweep's bounds.
-      CHECK(brute_force_best_lead(d, s.index) < 0.01 * d.t.part.diameter());
+      // A clear lead: 0.2% of the part's size, well above the sweep's
+      // bounds (typically 1e-5 of it wide).
+      CHECK(brute_force_best_lead(d, s.index) < 0.002 * d.t.part.diameter());
     }
   }
   CHECK(checked > 0);
@@ -150,34 +158,43 @@ TEST_CASE("the trap check rejects traps broken on purpose", "[trap][checker]") {
 }
 
 TEST_CASE("gap mode agrees with the general design restricted to phi = 90 degrees", "[trap][property]") {
+  int compared = 0;
   for (std::size_t i = 0; i < 90; ++i) {
     const Designed_part d = designed_part(i);
     for (const auto& s : d.push.stable_orientations()) {
-      Trap_options options;
-      options.orientation = s.index;
-      options.gap_only = true;
-      const Trap_design gap = design_guillotine_trap(d.t.part, d.push, d.safe, options);
+      Trap_options gap_options;
+      gap_options.orientation = s.index;
+      gap_options.gap_only = true;
+      const Trap_design gap = design_guillotine_trap(d.t.part, d.push, d.safe, gap_options);
+      // The general design with phi held within 1e-4 degrees of 90.
+      Trap_options narrow = gap_options;
+      narrow.gap_only = false;
+      narrow.min_trap_angle_degrees = 90 - 1e-4;
+      const Trap_design general = design_guillotine_trap(d.t.part, d.push, d.safe, narrow);
+      INFO(d.t.description << ", orientation " << s.index << ": gap: " << gap.message << "; general: "
+                           << general.message);
+      CHECK((gap.reason == general.reason || gap.status == general.status));
+      // Where the lead at 90 degrees is clear of the narrow window's change
+      // (4 r per radian over 1e-4 degrees), the two must agree.
       double own = 0, others = 0;
-      bool parallel = false;
       for (const auto& o : d.push.stable_orientations()) {
         const double w = d.safe(270 - o.contact_normal.degrees());
         if (o.index == s.index)
           own = w;
         else
           others = std::max(others, w);
-        if (o.index != s.index && o.contact_normal == s.contact_normal.opposite()) parallel = true;
       }
-      INFO(d.t.description << ", orientation " << s.index << ": " << gap.message);
-      if (parallel || d.push.size() == 1) {
-        CHECK(gap.status == Trap_status::no_trap);
-        continue;
-      }
-      CHECK((gap.status == Trap_status::designed) == (own - others > 1e-9 * d.t.part.diameter()));
+      if (std::fabs(own - others) < 1e-4 * d.t.part.diameter()) continue;
+      ++compared;
+      CHECK(gap.status == general.status);
       if (gap.status == Trap_status::designed) {
         CHECK(gap.trap.phi_degrees == 90);
         CHECK(gap.trap.width_max == Approx(own));
         CHECK(gap.trap.width_min == Approx(others));
+        CHECK(std::fabs(general.trap.phi_degrees - 90) < 2e-4);
+        CHECK(general.trap.width == Approx(gap.trap.width).epsilon(1e-3));
       }
     }
   }
+  CHECK(compared > 100);
 }

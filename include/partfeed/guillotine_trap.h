@@ -111,10 +111,12 @@ struct Trap_design {
 // every candidate design (a bug in one of the two models).
 //
 // Completeness: the search proves, from F_safe's Lipschitz bound and its
-// table, that no cut angle it did not examine closely can lead by more
-// than the best found; it examines down to 1/64 of a table step (0.004
-// degrees) and within 20,000 evaluations per orientation (the message says
-// when that budget cut the search short). Leads below 1e-6 of the part's
+// table, that no cut angle it did not examine closely can lead by more than
+// the best found plus 2 r h (r the hull's radius, h the table step in
+// radians: 0.9% of r), nor by more than the least lead when it finds none;
+// it examines down to 1/64 of a table step (0.004 degrees) and within
+// 4,000 evaluations per orientation (the message says when that budget cut
+// the search short). Leads below 1e-6 of the part's
 // diameter count as ties. The reported range of phi is proved to feed
 // throughout, with the same bounds.
 Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,

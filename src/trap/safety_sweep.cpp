@@ -25,6 +25,7 @@ constexpr double relative_length_tolerance = 1e-12; // of the part's size
 constexpr double angle_tolerance = 1e-12;           // radians
 constexpr double bisection_relative_tolerance = 1e-10;
 constexpr double refinement_min_width = 1e-11;      // radians
+constexpr double critical_placement_offset = 1e-9;  // of the part's size: passes_trap's placements beyond each L
 constexpr int max_resolution = 10'000'000;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
@@ -789,23 +790,33 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
 
   std::vector<Pair> samples, corners;
   frame_pairs(m, samples, corners);
-  // best[k] = the largest R over the pairs with L >= offset(k) - tolerance: a pair serves the placements
-  // 0..last(L) (offset is non-decreasing in k).
-  const auto last_served = [&](double behind) {
-    const double estimate = (behind + tolerance) / width * placements;
-    int k = estimate >= placements ? placements : (estimate < 0.0 ? -1 : int(estimate));
-    while (k < placements && offset(k + 1) - tolerance <= behind) ++k;
-    while (k >= 0 && offset(k) - tolerance > behind) --k;
-    return k;
-  };
+  // The placements: the evenly spaced ones, plus one just beyond 0 and just beyond the behind-end L of every
+  // sampled segment (C a little more than L past the near cut line). The unsafe placements form intervals (x, y) that start
+  // just beyond a value x where M(t) = sup{R : L >= t} drops -- the L of the last segment in reach, which is
+  // a sample's (between consecutive samples L and R are monotone, so the extremes are at the samples) -- and
+  // are as short as g - F where g is only a little above F: evenly spaced placements alone step over them.
+  const double beyond = critical_placement_offset * scale_;
+  std::vector<double> ts;
+  ts.reserve(std::size_t(placements) + 1 + samples.size());
+  for (int k = 0; k <= placements; ++k) ts.push_back(offset(k));
+  if (beyond < width) ts.push_back(beyond);  // just beyond t = 0 (the formula's level 0)
+  for (const Pair& p : samples) {
+    const double t = p[0] + beyond;
+    if (t > 0.0 && t < width) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  const std::size_t positions = ts.size();
+  // best[i] = the largest R over the pairs with L >= ts[i] - tolerance: a pair serves the placements up to the
+  // last ts[i] <= L + tolerance (ts ascending).
   const auto best_per_placement = [&](const std::vector<Pair>& pairs) {
-    std::vector<double> best(std::size_t(placements) + 1, -infinity);
+    std::vector<double> best(positions, -infinity);
     for (const Pair& p : pairs) {
       if (p[0] < 0.0) continue;  // no corner
-      const int k = last_served(p[0]);
-      if (k >= 0) best[std::size_t(k)] = std::max(best[std::size_t(k)], p[1]);
+      const std::size_t served = std::size_t(std::upper_bound(ts.begin(), ts.end(), p[0] + tolerance) - ts.begin());
+      if (served > 0) best[served - 1] = std::max(best[served - 1], p[1]);
     }
-    for (int k = placements; k-- > 0;) best[std::size_t(k)] = std::max(best[std::size_t(k)], best[std::size_t(k) + 1]);
+    for (std::size_t i = positions - 1; i-- > 0;) best[i] = std::max(best[i], best[i + 1]);
     return best;
   };
   const std::vector<double> best_sample = best_per_placement(samples);
@@ -820,10 +831,10 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     const Pair p = line_pair(reach_at(psi, u), reach_at(psi + pi, neg(u)), dot(u, m));
     return Point{psi, p[0], p[1]};
   };
-  for (int k = 0; k <= placements; ++k) {
-    const double need_behind = offset(k), need_ahead = width - need_behind;
-    if (best_sample[std::size_t(k)] >= need_ahead - tolerance) continue;   // a sampled segment is active
-    if (best_corner[std::size_t(k)] < need_ahead - tolerance) return false;  // none between samples either
+  for (std::size_t i = 0; i < positions; ++i) {
+    const double need_behind = ts[i], need_ahead = width - need_behind;
+    if (best_sample[i] >= need_ahead - tolerance) continue;   // a sampled segment is active
+    if (best_corner[i] < need_ahead - tolerance) return false;  // none between samples either
     const auto active = [&](double behind, double ahead) {
       return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
     };

@@ -117,9 +117,10 @@
 //   safe_width, physical: O(n log n) for the profile, then (N + n) values of t,
 //     each O(log n) per test (about 3 tests when the previous bracket holds,
 //     ~35 bisection steps otherwise).
-//   passes_trap, support_segment: O(D + n + N), plus O(log n) per bisection
-//     step in pairs of samples whose corner is active (a scan of the D + n
-//     corners at each placement that needs one).
+//   passes_trap, support_segment: O((D + n + N) log(D + n + N)) (the N + 1
+//     evenly spaced and up to D + n critical placements, sorted), plus
+//     O(log n) per bisection step in pairs of samples whose corner is active
+//     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
 // The free functions keep the last Sweep_model built on the calling thread
 // and reuse it while the outline (compared vertex by vertex, O(n)) and the
@@ -141,14 +142,23 @@
 //   the sampled lines above and, where a pair of consecutive samples could
 //   hide an active segment (its corner is active), bisected until one is found
 //   or the interval is below 1e-11 rad: exact per placement up to that
-//   resolution.
+//   resolution. Besides the evenly spaced placements, C is also placed just
+//   beyond (1e-9 of the part's size) 0 and the behind-end L of every sampled
+//   line, 0 < <C, m> < width: the unsafe placements form intervals that start
+//   just beyond 0 or a value where M(t) = sup{R : L >= t} drops, which is the
+//   L of a sample (L and R are monotone between samples), and such an
+//   interval can be as short as width - F, far below one step. The upper
+//   bound's formula takes its infimum just beyond such a level too, and its
+//   corners dominate every segment, so at phi = 90 deg the answer is false
+//   for every width > upper of safe_width (and true for every width <= lower),
+//   up to that 1e-9 and rounding, at any `placements`.
 // - physical: the hull test of the physical rule above with the cut lines
 //   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
 //   <C, m> along m), from the profile along m.
-// Placements between the steps are not tested: a failure confined to less
-// than width / placements of travel (perpendicular to the cut) is missed, so
-// near the threshold (within about width / placements) the answer can be
-// true although the exact one is false.
+// physical: placements between the evenly spaced steps are not tested: a
+// failure confined to less than width / placements of travel (perpendicular
+// to the cut) is missed, so near the threshold (within about width /
+// placements) the answer can be true although the exact one is false.
 
 #include <array>
 #include <cstddef>

@@ -28,7 +28,7 @@ constexpr double degree = pi / 180;
 constexpr double lead_resolution = 1e-6;
 // Direct evaluations of F_safe the search over shifts may spend on one
 // orientation before it settles for what it has found.
-constexpr std::size_t max_search_evaluations = 20000;
+constexpr std::size_t max_search_evaluations = 4000;
 constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve
 // with room for the search's and the check's tolerances.
@@ -370,9 +370,11 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
       best_found = std::max(best_found, lead);
       return lead;
     };
-    // An interval is worth halving while its bound exceeds both the least
-    // lead and the best found (branch and bound on the largest lead).
-    auto worth = [&](double bound) { return bound > std::max(least_lead, best_found); };
+    // An interval is worth halving while its bound exceeds the least lead
+    // and the best found by more than the slack (branch and bound on the
+    // largest lead, to within the slack: phi is centred in its range next,
+    // so the last fraction of lead is not worth the evaluations).
+    auto worth = [&](double bound) { return bound > std::max(least_lead, best_found + slack); };
     // Most promising intervals first, so that a budget cut leaves the rest.
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i + 1 < grid.size(); ++i)

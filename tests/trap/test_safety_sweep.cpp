@@ -671,6 +671,91 @@ TEST_CASE("guillotine principle: P_alpha passes T(phi, g) iff g <= F(alpha + 90 
   }
 }
 
+// A comb: a base [0, w] x [0, h] with teeth of random widths and heights standing on it; C its area centroid
+// (inside the base or a tooth, or in a notch between teeth). Not star-shaped about C in general.
+Outline random_comb(std::mt19937_64& rng) {
+  const int teeth = 2 + int(rng() % 5);
+  const double h = uniform(rng, 0.2, 0.8);
+  Points points{{0, 0}};
+  double x = 0.0;
+  std::vector<std::array<double, 3>> spans;  // x0, x1, height of each tooth
+  for (int i = 0; i < teeth; ++i) {
+    const double x0 = x + (i == 0 ? 0.0 : uniform(rng, 0.1, 0.6)), x1 = x0 + uniform(rng, 0.1, 0.5);
+    spans.push_back({x0, x1, h + uniform(rng, 0.3, 2.5)});
+    x = x1;
+  }
+  points.push_back({x, 0});
+  for (int i = teeth; i-- > 0;) {
+    const auto& [x0, x1, top] = spans[std::size_t(i)];
+    points.push_back({x1, top});
+    points.push_back({x0, top});
+    if (i > 0) points.push_back({x0, h});
+    if (i > 0) points.push_back({spans[std::size_t(i) - 1][1], h});
+  }
+  return make_outline(points, area_centroid(points));
+}
+
+// The reviewer's 14-vertex part (C at its center of mass) and its orientation 2 (alpha = 270 deg minus the
+// stable edge's normal): F = 317099.565, set by a segment whose behind-end is the last one in reach, so the
+// unsafe placements at g = 317500 span only about 400 of travel -- less than one evenly spaced step (794).
+const Points reviewer_star = {
+    {-61695.807407407403, 365396.22222222219},  {613614.19259259256, 514424.22222222219},
+    {-31952.807407407407, 1286374.222222222},   {-238789.80740740738, 802276.22222222213},
+    {-638724.80740740732, 741821.22222222213},  {-830962.80740740732, 877160.22222222213},
+    {-836534.80740740732, 314177.22222222219},  {-837471.80740740732, 147232.22222222222},
+    {-966323.80740740732, -235120.77777777775}, {-430082.80740740738, -236534.77777777775},
+    {-409766.80740740738, -269571.77777777775}, {-131165.80740740738, 222525.22222222222},
+    {118037.19259259259, 181036.22222222222},   {615163.19259259256, 252012.22222222222}};
+constexpr double reviewer_alpha = 1.6918975944784971;
+
+TEST_CASE("regression: passes_trap fails a gap just above F whose unsafe placements fall between steps",
+          "[trap_check][regression]") {
+  const Outline part{reviewer_star};
+  const Width_bounds f = sweep_safe_width(part, reviewer_alpha, support);
+  REQUIRE(f.lower == Approx(317099.565).epsilon(1e-8));
+  REQUIRE(f.upper == Approx(317099.565).epsilon(1e-8));
+  CHECK(sweep_passes_trap(part, reviewer_alpha, pi / 2, 0.999 * f.lower, support));
+  CHECK_FALSE(sweep_passes_trap(part, reviewer_alpha, pi / 2, 317500, support));
+  CHECK_FALSE(sweep_passes_trap(part, reviewer_alpha, pi / 2, 1.0001 * f.upper, support));
+  // Same at any placement count (the miss did not depend on the placements being coarse only).
+  for (int placements : {2, 7, 400, 4001}) {
+    const Sweep_model model(part, Sweep_resolution{1440, placements});
+    INFO("placements " << placements);
+    CHECK(model.passes_trap(reviewer_alpha, pi / 2, 0.999 * f.lower, support));
+    CHECK_FALSE(model.passes_trap(reviewer_alpha, pi / 2, 1.0001 * f.upper, support));
+  }
+  // And through the guillotine principle: T(phi, g) with alpha + 90 deg - phi = reviewer_alpha.
+  for (double phi : {0.3, 1.0, 2.2, 2.8}) {
+    const double alpha = reviewer_alpha - pi / 2 + phi;
+    INFO("phi " << phi);
+    CHECK(sweep_passes_trap(part, alpha, phi, 0.999 * f.lower, support));
+    CHECK_FALSE(sweep_passes_trap(part, alpha, phi, 317500, support));
+  }
+}
+
+TEST_CASE("passes_trap is tight against safe_width: 0.999 lower passes, 1.001 upper fails", "[trap_check]") {
+  // MODEL.md section 4: P_alpha passes T(phi, g) iff g <= F(alpha + 90 deg - phi); at phi = 90 deg the direct
+  // sweep and the formula describe the same gap, so they must agree up to the bounds' width (0.1% margins).
+  std::mt19937_64 rng(1001);
+  std::vector<Outline> parts{Outline{reviewer_star}};
+  for (int i = 0; i < 12; ++i) parts.push_back(random_star(rng, 5 + int(rng() % 20)));
+  for (int i = 0; i < 12; ++i) parts.push_back(random_comb(rng));
+  int checked = 0;
+  for (const Outline& part : parts) {
+    const Sweep_model model(part);
+    for (int i = 0; i < 6; ++i) {
+      const double alpha = uniform(rng, -4, 4);
+      const double phi = i < 3 ? pi / 2 : uniform(rng, 0.15, pi - 0.15);
+      const Width_bounds f = model.safe_width(alpha + pi / 2 - phi, support);
+      INFO(describe(part) << " alpha " << alpha << " phi " << phi << " F in [" << f.lower << ", " << f.upper << "]");
+      if (f.lower > 0.0) CHECK(model.passes_trap(alpha, phi, 0.999 * f.lower, support));
+      if (f.upper > 0.0) CHECK_FALSE(model.passes_trap(alpha, phi, 1.001 * f.upper, support));
+      ++checked;
+    }
+  }
+  CHECK(checked == 150);
+}
+
 TEST_CASE("invalid input is rejected", "[trap_check]") {
   const Outline square = make_outline({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {0, 0});
   CHECK_THROWS_AS(sweep_safe_width(Outline{{{0, 0}, {1, 0}}}, 0.0, support), std::invalid_argument);

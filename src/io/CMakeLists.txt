@@ -6,6 +6,10 @@ add_library(partfeed_io
   analysis_report.cpp
   fence_report.cpp
   svg_writer.cpp
+  svg_arrow.cpp
+  label_text.cpp
+  function_plot.cpp
+  part_outline_drawing.cpp
   fence_drawing.cpp
   trap_report.cpp
   trap_drawing.cpp

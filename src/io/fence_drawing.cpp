@@ -6,7 +6,13 @@
 #include <limits>
 #include <optional>
 
+#include "io/drawing_scale.h"
+#include "io/function_plot.h"
+#include "io/label_text.h"
 #include "io/number_format.h"
+#include "io/part_outline_drawing.h"
+#include "io/radians.h"
+#include "io/svg_arrow.h"
 #include "partfeed/errors.h"
 #include "partfeed/svg_writer.h"
 
@@ -14,30 +20,13 @@ namespace partfeed {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
-double radians(double degrees) { return degrees * pi / 180.0; }
+using io::degrees_text;
+using io::length_text;
+using io::pi;
+using io::placed;
+using io::radians;
 
 Svg_point to_svg(Belt_point p) { return {p.x, p.y}; }
-
-Svg_point rotated(Svg_point p, double degrees) {
-  const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees));
-  return {p.x * c - p.y * s, p.x * s + p.y * c};
-}
-
-// A length for people: about four significant digits, no trailing zeros.
-std::string length_text(double value) {
-  const double magnitude = std::abs(value);
-  const int digits = magnitude > 0 ? std::clamp(3 - static_cast<int>(std::floor(std::log10(magnitude))), 0, 6) : 0;
-  std::string s = decimal(value, digits);
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s;
-}
-
-std::string degrees_text(double value) { return decimal(value, 1) + "\u00b0"; }
 
 // ---------------------------------------------------------------------------
 // Layout across the belt. Each fence's reach L (distance from its own wall to
@@ -254,25 +243,6 @@ std::vector<Svg_point> fence_samples(const Fence_placement& f, double step) {
   return out;
 }
 
-// The part's hull (or outline) in the part frame, turned and moved to `at`.
-std::vector<Svg_point> placed(const std::vector<Svg_point>& part_frame, double rotation_degrees, Belt_point at) {
-  std::vector<Svg_point> out;
-  out.reserve(part_frame.size());
-  for (const auto& p : part_frame) {
-    const Svg_point r = rotated(p, rotation_degrees);
-    out.push_back({r.x + at.x, r.y + at.y});
-  }
-  return out;
-}
-
-std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& points, const Rational_point& com) {
-  std::vector<Svg_point> out;
-  out.reserve(points.size());
-  const double cx = com.x.get_d(), cy = com.y.get_d();
-  for (const auto& v : points) out.push_back({v.x.get_d() - cx, v.y.get_d() - cy});
-  return out;
-}
-
 void check_drawable(const Part& part, const Fence_design& design, const Fence_drawing_options& options) {
   if (design.status != Fence_design::Status::designed || design.fences.empty())
     throw Invalid_option("a fence drawing needs a design; this one has none (" + design.reason + ")");
@@ -300,7 +270,7 @@ Fence_layout fence_layout(const Part& part, const Push_function& push, const Fen
                           const Fence_drawing_options& options) {
   check_drawable(part, design, options);
   const double diameter = part.diameter();
-  const std::vector<Svg_point> hull = part_frame_points(push.hull(), push.center_of_mass());
+  const std::vector<Svg_point> hull = io::part_frame_points(push.hull(), push.center_of_mass());
   double part_reach = 0;
   for (const auto& p : hull) part_reach = std::max(part_reach, std::hypot(p.x, p.y));
 
@@ -427,14 +397,7 @@ struct Palette {
   const char* part_line = "#1b4f72";
   const char* contact = "#e67e22";
   const char* path = "#7f8c8d";
-  const char* grid = "#d5d8dc";
   const char* warning = "#c0392b";
-};
-
-struct Scale {
-  double unit = 1;   // about a part diameter
-  double font = 1;
-  double line = 1;
 };
 
 double text_width(const std::string& text, double size) {
@@ -442,17 +405,6 @@ double text_width(const std::string& text, double size) {
   for (char c : text)
     if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++n;
   return 0.55 * size * static_cast<double>(n);
-}
-
-void arrow(Svg_writer& svg, Svg_point from, Svg_point to, double head, const Svg_style& style) {
-  svg.line(from, to, style);
-  const double a = std::atan2(to.y - from.y, to.x - from.x);
-  const Svg_point left{to.x - head * std::cos(a - 0.45), to.y - head * std::sin(a - 0.45)};
-  const Svg_point right{to.x - head * std::cos(a + 0.45), to.y - head * std::sin(a + 0.45)};
-  Svg_style filled = style;
-  filled.fill = style.stroke;
-  filled.dash.clear();
-  svg.polygon({to, left, right}, filled);
 }
 
 // Where a vertical line x meets a fence first (lowest), if it does.
@@ -469,50 +421,16 @@ std::optional<double> crossing_height(const Fence_placement& f, double x, double
   return best;
 }
 
-double nice_step(double range, int ticks) {
-  const double raw = range / ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-
-struct Plot_box {
-  double x0, y0, width, height;     // lower-left corner and size, drawing units
-  double y_max;                     // value at the top edge
-  Svg_point at(double theta_degrees, double value) const {
-    return {x0 + theta_degrees / 360.0 * width, y0 + value / y_max * height};
-  }
-};
-
-void plot_frame(Svg_writer& svg, const Plot_box& box, const Scale& s, const Palette& c, const std::string& title,
-                const std::string& y_label, double y_step, const std::string& y_suffix) {
-  Svg_style grid{"grid", c.grid, s.line * 0.5};
-  for (int t = 90; t < 360; t += 90) svg.line(box.at(t, 0), box.at(t, box.y_max), grid);
-  for (double v = y_step; v < box.y_max - 1e-9 * box.y_max; v += y_step) svg.line(box.at(0, v), box.at(360, v), grid);
-  svg.polygon({box.at(0, 0), box.at(360, 0), box.at(360, box.y_max), box.at(0, box.y_max)}, Svg_style{"axes", "#555", s.line});
-  Svg_text_style tick{"tick", s.font * 0.8};
-  tick.anchor = Svg_anchor::middle;
-  for (int t = 0; t <= 360; t += 90) {
-    const Svg_point p = box.at(t, 0);
-    svg.text({p.x, p.y - s.font * 1.1}, std::to_string(t) + "\u00b0", tick);
-  }
-  tick.anchor = Svg_anchor::end;
-  for (double v = 0; v <= box.y_max * (1 + 1e-9); v += y_step) {
-    const Svg_point p = box.at(0, v);
-    svg.text({p.x - s.font * 0.3, p.y - s.font * 0.3}, length_text(v) + y_suffix, tick);
-  }
-  Svg_text_style heading{"plot-title", s.font};
-  heading.bold = true;
-  svg.text({box.x0, box.y0 + box.height + s.font * 0.6}, title, heading);
-  Svg_text_style axis{"axis-label", s.font * 0.9};
-  axis.anchor = Svg_anchor::middle;
-  axis.rotation_degrees = 90;
-  svg.text({box.x0 - s.font * 3.6, box.y0 + box.height / 2}, y_label, axis);
+// Both plots of the panel: one turn of theta, the title above.
+void draw_plot_frame(Svg_writer& svg, const io::Plot_box& box, const io::Drawing_scale& s, const std::string& title,
+                     const std::string& y_label, double y_step, const std::string& y_suffix) {
+  io::draw_plot_axes(svg, box, s, 90, y_step, y_suffix);
+  io::draw_plot_title(svg, box, s, title);
+  io::draw_value_axis_label(svg, box, s, y_label);
 }
 
 void draw_push_function_panel(Svg_writer& svg, const Push_function& push, const Fence_design& design, double x0, double top,
-                              const Scale& s, const Palette& c) {
+                              const io::Drawing_scale& s, const Palette& c) {
   const auto& stable = push.stable_orientations();
   const double width = 4.6 * s.unit, height = 2.3 * s.unit;
   svg.begin_group("push-function");
@@ -524,16 +442,16 @@ void draw_push_function_panel(Svg_writer& svg, const Push_function& push, const 
     r[k] = push.radius(radians(k * 0.5));
     r_high = std::max(r_high, r[k]);
   }
-  const double r_step = nice_step(r_high, 4);
-  const Plot_box rbox{x0, top - height, width, height, std::ceil(r_high * 1.05 / r_step) * r_step};
-  plot_frame(svg, rbox, s, c, "radius function r(\u03b8)", "r(\u03b8), part units", r_step, "");
+  const double r_step = io::nice_step(r_high, 4);
+  const io::Plot_box rbox{x0, top - height, width, height, 360, std::ceil(r_high * 1.05 / r_step) * r_step};
+  draw_plot_frame(svg, rbox, s, "radius function r(\u03b8)", "r(\u03b8), part units", r_step, "");
   std::vector<Svg_point> curve;
   for (int k = 0; k <= 720; ++k) curve.push_back(rbox.at(k * 0.5, r[k]));
   svg.polyline(curve, Svg_style{"radius", c.part_line, s.line * 1.5});
 
-  const Plot_box fbox{x0, top - 2 * height - 1.6 * s.unit, width, height, 360};
-  plot_frame(svg, fbox, s, c, "push function F(\u03b8)", "F(\u03b8), degrees", 90, "\u00b0");
-  svg.line(fbox.at(0, 0), fbox.at(360, 360), Svg_style{"diagonal", c.grid, s.line, "none", 1, {s.line * 4, s.line * 4}});
+  const io::Plot_box fbox{x0, top - 2 * height - 1.6 * s.unit, width, height, 360, 360};
+  draw_plot_frame(svg, fbox, s, "push function F(\u03b8)", "F(\u03b8), degrees", 90, "\u00b0");
+  svg.line(fbox.at(0, 0), fbox.at(360, 360), Svg_style{"diagonal", io::plot_grid_colour, s.line, "none", 1, {s.line * 4, s.line * 4}});
 
   // Basin boundaries (unstable orientations) on both plots.
   const Svg_style boundary{"basin-boundary", c.path, s.line * 0.7, "none", 1, {s.line * 5, s.line * 4}};
@@ -581,9 +499,7 @@ void draw_push_function_panel(Svg_writer& svg, const Push_function& push, const 
     svg.text({fp.x, fp.y + s.font * 0.55}, std::to_string(o.index), number);
   }
 
-  Svg_text_style axis{"axis-label", s.font * 0.9};
-  axis.anchor = Svg_anchor::middle;
-  svg.text({fbox.x0 + width / 2, fbox.y0 - s.font * 2.4}, "\u03b8: contact normal in the part frame, degrees", axis);
+  io::draw_angle_axis_label(svg, fbox, s, "\u03b8: contact normal in the part frame, degrees");
 
   // Legend of stable orientations.
   Svg_text_style legend{"legend", s.font * 0.8};
@@ -614,14 +530,11 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
   const double diameter = part.diameter();
   const double width = layout.belt_width;
   const auto& stable = push.stable_orientations();
-  const std::vector<Svg_point> outline = part_frame_points(part.vertices(), push.center_of_mass());
+  const std::vector<Svg_point> outline = io::part_frame_points(part.vertices(), push.center_of_mass());
   double part_reach = 0;
   for (const auto& p : outline) part_reach = std::max(part_reach, std::hypot(p.x, p.y));
 
-  Scale s;
-  s.unit = std::max(diameter, width / 3);
-  s.font = 0.11 * s.unit;
-  s.line = 0.006 * s.unit;
+  const io::Drawing_scale s(std::max(diameter, width / 3));
   const Palette c;
   Svg_writer svg(diameter / 2000);
   svg.set_title("fence design for " + part.name());
@@ -657,7 +570,6 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
 
   const Svg_style part_style{"part", c.part_line, s.line * 1.5, c.part_fill};
   const Svg_style com_path{"com-path", c.path, s.line, "none", 1, {s.line * 6, s.line * 4}};
-  const Svg_style com_dot{"com", "none", 0, "black"};
   Svg_text_style part_number{"part-label", s.font * 0.8};
   part_number.anchor = Svg_anchor::middle;
   part_number.bold = true;
@@ -666,8 +578,8 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
   // Entry.
   svg.begin_group("entry");
   svg.circle(to_svg(layout.entry), part_reach, Svg_style{"entry-reach", c.part_line, s.line, "none", 1, {s.line * 4, s.line * 4}});
-  svg.polygon(placed(outline, 0, layout.entry), part_style);
-  svg.circle(to_svg(layout.entry), s.font * 0.12, com_dot);
+  svg.polygon(placed(outline, 0, to_svg(layout.entry)), part_style);
+  io::draw_center_of_mass(svg, to_svg(layout.entry), s);
   if (const auto hit = crossing_height(layout.fences.front(), layout.entry.x, step))
     svg.line(to_svg(layout.entry), {layout.entry.x, *hit}, com_path);
   svg.end_group();
@@ -702,7 +614,7 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
     // Push direction psi, at the middle of the straight section.
     const Svg_point mid{(f.mount.x + f.tail_start.x) / 2, (f.mount.y + f.tail_start.y) / 2};
     const double psi = radians(fence.push_direction_degrees);
-    arrow(svg, mid, {mid.x + 0.35 * s.unit * std::cos(psi), mid.y + 0.35 * s.unit * std::sin(psi)}, s.font * 0.35,
+    io::draw_arrow(svg, mid, {mid.x + 0.35 * s.unit * std::cos(psi), mid.y + 0.35 * s.unit * std::sin(psi)}, s.font * 0.35,
           Svg_style{"push-direction", c.fence, s.line * 1.5});
 
     // The part leaving the tail: the first resting orientation solid, the others faint.
@@ -712,14 +624,14 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
       if (j >= stable.size()) continue;
       const double rotation = (left ? 0.0 : 180.0) + 180.0 - stable[j].contact_normal.degrees();
       const Belt_point at{f.tail_end.x + (left ? 1 : -1) * stable[j].radius, f.tail_end.y};
-      svg.polygon(placed(outline, rotation, at), Svg_style{"part-alternative", c.part_line, s.line * 1.5, "none", 0.6, {s.line * 5, s.line * 4}});
+      svg.polygon(placed(outline, rotation, to_svg(at)), Svg_style{"part-alternative", c.part_line, s.line * 1.5, "none", 0.6, {s.line * 5, s.line * 4}});
     }
-    svg.polygon(placed(outline, f.part_rotation_degrees, f.part_position), part_style);
+    svg.polygon(placed(outline, f.part_rotation_degrees, to_svg(f.part_position)), part_style);
     const auto& o = stable[static_cast<std::size_t>(f.resting_orientation - 1)];
-    const auto edge = placed(part_frame_points({o.edge_begin, o.edge_end}, push.center_of_mass()), f.part_rotation_degrees,
-                             f.part_position);
+    const auto edge = placed(io::part_frame_points({o.edge_begin, o.edge_end}, push.center_of_mass()), f.part_rotation_degrees,
+                             to_svg(f.part_position));
     svg.line(edge[0], edge[1], Svg_style{"contact-edge", c.contact, s.line * 4});
-    svg.circle(to_svg(f.part_position), s.font * 0.12, com_dot);
+    io::draw_center_of_mass(svg, to_svg(f.part_position), s);
     svg.text({f.part_position.x, f.part_position.y + s.font * 0.35}, std::to_string(f.resting_orientation), part_number);
 
     // Path of the centre of mass to the next fence, or off the belt.
@@ -727,7 +639,7 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
       if (const auto hit = crossing_height(layout.fences[i + 1], f.part_position.x, step))
         svg.line(to_svg(f.part_position), {f.part_position.x, *hit}, com_path);
     } else {
-      arrow(svg, to_svg(f.part_position), {f.part_position.x, layout.belt_end_y - 0.15 * diameter}, s.font * 0.5, com_path);
+      io::draw_arrow(svg, to_svg(f.part_position), {f.part_position.x, layout.belt_end_y - 0.15 * diameter}, s.font * 0.5, com_path);
     }
 
     std::vector<std::string> lines{"fence " + std::to_string(f.index) + ", f = " + degrees_text(fence.fence_angle_degrees) +
@@ -752,7 +664,7 @@ std::string fence_design_svg(const Part& part, const Push_function& push, const 
   }
 
   // Belt travel, below the belt.
-  arrow(svg, {width / 2, y0 - 1.1 * s.unit}, {width / 2, y0 - 0.2 * s.unit}, s.font * 0.5,
+  io::draw_arrow(svg, {width / 2, y0 - 1.1 * s.unit}, {width / 2, y0 - 0.2 * s.unit}, s.font * 0.5,
         Svg_style{"belt-travel", c.wall, s.line * 2});
   Svg_text_style travel{"label", s.font * 0.85};
   svg.text({width / 2 + s.font * 0.6, y0 - 0.8 * s.unit}, "belt travel (+y)", travel);

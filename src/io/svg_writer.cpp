@@ -40,6 +40,23 @@ std::size_t code_points(const std::string& utf8) {
   return n;
 }
 
+// `value` with `decimals` decimals, trailing zeros dropped ("-0" becomes "0").
+std::string compact_decimal(double value, int decimals) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  std::string s = buffer;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+// Opacity is a fraction, not a length: printed at the coordinate resolution
+// (whole units for parts measured in mm) 0.35 would become 0.
+constexpr int opacity_decimals = 2;
+
 Svg_point on_circle(Svg_point center, double radius, double degrees) {
   const double a = degrees * pi / 180.0;
   return {center.x + radius * std::cos(a), center.y + radius * std::sin(a)};
@@ -99,15 +116,7 @@ void Svg_writer::set_title(const std::string& title) { title_ = title; }
 
 std::string Svg_writer::number(double value) const {
   if (!std::isfinite(value)) throw std::invalid_argument("Svg_writer: a coordinate is not finite");
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals_, value);
-  std::string s = buffer;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
+  return compact_decimal(value, decimals_);
 }
 
 std::string Svg_writer::point(Svg_point p) const { return number(p.x) + "," + number(-p.y); }
@@ -129,7 +138,10 @@ std::string Svg_writer::style_attributes(const Svg_style& style) const {
   a += " fill=\"" + escaped(style.fill) + "\"";
   a += " stroke=\"" + escaped(style.stroke) + "\"";
   if (style.stroke != "none") a += " stroke-width=\"" + number(style.stroke_width) + "\"";
-  if (style.opacity != 1) a += " opacity=\"" + number(style.opacity) + "\"";
+  if (style.opacity != 1) {
+    if (!std::isfinite(style.opacity)) throw std::invalid_argument("Svg_writer: an opacity is not finite");
+    a += " opacity=\"" + compact_decimal(style.opacity, opacity_decimals) + "\"";
+  }
   if (!style.dash.empty()) {
     a += " stroke-dasharray=\"";
     for (std::size_t i = 0; i < style.dash.size(); ++i) a += (i ? " " : "") + number(style.dash[i]);

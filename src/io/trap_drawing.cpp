@@ -6,7 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "io/drawing_scale.h"
+#include "io/function_plot.h"
+#include "io/label_text.h"
 #include "io/number_format.h"
+#include "io/part_outline_drawing.h"
+#include "io/radians.h"
+#include "io/svg_arrow.h"
 #include "partfeed/errors.h"
 #include "partfeed/svg_writer.h"
 
@@ -14,9 +20,11 @@ namespace partfeed {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
-double radians(double degrees) { return degrees * pi / 180.0; }
+using io::degrees_text;
+using io::Drawing_scale;
+using io::length_text;
+using io::Plot_box;
+using io::radians;
 
 double wrap_180(double degrees) {
   double a = std::fmod(degrees, 180.0);
@@ -24,67 +32,19 @@ double wrap_180(double degrees) {
   return a >= 180.0 ? 0.0 : a;
 }
 
-Svg_point rotated(Svg_point p, double degrees) {
-  const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees));
-  return {p.x * c - p.y * s, p.x * s + p.y * c};
-}
-
-// A length for people: about four significant digits, no trailing zeros.
-std::string length_text(double value) {
-  const double magnitude = std::abs(value);
-  const int digits = magnitude > 0 ? std::clamp(3 - static_cast<int>(std::floor(std::log10(magnitude))), 0, 6) : 0;
-  std::string s = decimal(value, digits);
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s;
-}
-
-std::string degrees_text(double value) { return decimal(value, 1) + "\u00b0"; }
-
 struct Palette {
   const char* track = "#ececec";
   const char* wall = "#404040";
   const char* cut = "#34495e";
-  // Solid colours, not opacity: Svg_writer prints opacity at its coordinate
-  // resolution, which rounds it to 0 or 1 for parts measured in mm.
   const char* cut_fill = "#acb3ba";  // cut over track, as if 35% opaque
   const char* pass_line = "#1e8449";
   const char* pass_fill = "#abebc6";
   const char* fall_line = "#a93226";
   const char* fall_fill = "#f5b7b1";
-  const char* grid = "#d5d8dc";
   const char* curve = "#1b4f72";
   const char* band = "#fcf3cf";
   const char* width_line = "#d68910";
 };
-
-struct Scale {
-  double unit = 1;  // a part diameter
-  double font = 1;
-  double line = 1;
-};
-
-void arrow(Svg_writer& svg, Svg_point from, Svg_point to, double head, const Svg_style& style) {
-  svg.line(from, to, style);
-  const double a = std::atan2(to.y - from.y, to.x - from.x);
-  const Svg_point left{to.x - head * std::cos(a - 0.45), to.y - head * std::sin(a - 0.45)};
-  const Svg_point right{to.x - head * std::cos(a + 0.45), to.y - head * std::sin(a + 0.45)};
-  Svg_style filled = style;
-  filled.fill = style.stroke;
-  filled.dash.clear();
-  svg.polygon({to, left, right}, filled);
-}
-
-double nice_step(double range, int ticks) {
-  const double raw = range / ticks;
-  if (!(raw > 0) || !std::isfinite(raw)) return 1;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
 
 // The part of a convex polygon with x <= limit (one Sutherland-Hodgman step).
 std::vector<Svg_point> clipped_polygon(const std::vector<Svg_point>& polygon, double limit) {
@@ -120,45 +80,23 @@ struct Placed_part {
   double x_low = 0, x_high = 0, height = 0;
 };
 
-struct Plot_box {
-  double x0, y0, width, height;  // lower-left corner and size, drawing units
-  double y_max;                  // value at the top edge
-  Svg_point at(double alpha_degrees, double value) const {
-    return {x0 + alpha_degrees / 180.0 * width, y0 + value / y_max * height};
-  }
-};
-
 void draw_safe_function(Svg_writer& svg, const Safe_function& safe, const Trap_design& design, double x0, double top,
-                        double height, const Scale& s, const Palette& c) {
+                        double height, const Drawing_scale& s, const Palette& c) {
   const Guillotine_trap& trap = design.trap;
   const std::vector<double>& samples = safe.samples();
   double high = trap.width_max;
   for (double w : samples) high = std::max(high, w);
   for (const auto& o : design.orientations) high = std::max(high, o.safe_width);
   if (!(high > 0)) high = 1;
-  const double y_step = nice_step(high, 4);
+  const double y_step = io::nice_step(high, 4);
   const double width = 5.0 * s.unit;
-  const Plot_box box{x0, top - height, width, height, std::ceil(high * 1.08 / y_step) * y_step};
+  const Plot_box box{x0, top - height, width, height, 180, std::ceil(high * 1.08 / y_step) * y_step};
 
   svg.begin_group("safe-function");
   // Widths that still feed: (width_min, width_max].
   svg.polygon({box.at(0, trap.width_min), box.at(180, trap.width_min), box.at(180, trap.width_max), box.at(0, trap.width_max)},
               Svg_style{"feeding-widths", "none", 0, c.band});
-  const Svg_style grid{"grid", c.grid, s.line * 0.5};
-  for (int t = 45; t < 180; t += 45) svg.line(box.at(t, 0), box.at(t, box.y_max), grid);
-  for (double v = y_step; v < box.y_max - 1e-9 * box.y_max; v += y_step) svg.line(box.at(0, v), box.at(180, v), grid);
-  svg.polygon({box.at(0, 0), box.at(180, 0), box.at(180, box.y_max), box.at(0, box.y_max)}, Svg_style{"axes", "#555", s.line});
-  Svg_text_style tick{"tick", s.font * 0.8};
-  tick.anchor = Svg_anchor::middle;
-  for (int t = 0; t <= 180; t += 45) {
-    const Svg_point p = box.at(t, 0);
-    svg.text({p.x, p.y - s.font * 1.1}, std::to_string(t) + "\u00b0", tick);
-  }
-  tick.anchor = Svg_anchor::end;
-  for (double v = 0; v <= box.y_max * (1 + 1e-9); v += y_step) {
-    const Svg_point p = box.at(0, v);
-    svg.text({p.x - s.font * 0.3, p.y - s.font * 0.3}, length_text(v), tick);
-  }
+  io::draw_plot_axes(svg, box, s, 45, y_step);
 
   // The curve, closed over the period.
   std::vector<Svg_point> curve;
@@ -204,17 +142,10 @@ void draw_safe_function(Svg_writer& svg, const Safe_function& safe, const Trap_d
     svg.text({head.x, head.y + s.font * (0.55 + 1.0 * stacked)}, std::to_string(m.o->index), t);
   }
 
-  Svg_text_style heading{"plot-title", s.font};
-  heading.bold = true;
-  svg.text({box.x0, box.y0 + box.height + s.font * 1.9}, "safe function F_safe (period 180\u00b0)", heading);
-  Svg_text_style note{"note", s.font * 0.8};
-  svg.text({box.x0, box.y0 + box.height + s.font * 0.6},
-           "orientation j marked at \u03b1_j + 90\u00b0 \u2212 \u03c6; it passes iff its marker is on or above g", note);
-  Svg_text_style axis{"axis-label", s.font * 0.9};
-  axis.anchor = Svg_anchor::middle;
-  svg.text({box.x0 + width / 2, box.y0 - s.font * 2.4}, "\u03b1 + 90\u00b0 \u2212 \u03c6, degrees (gap-trap orientation)", axis);
-  axis.rotation_degrees = 90;
-  svg.text({box.x0 - s.font * 3.6, box.y0 + height / 2}, "safe width, part units", axis);
+  io::draw_plot_title(svg, box, s, "safe function F_safe (period 180\u00b0)",
+                      "orientation j marked at \u03b1_j + 90\u00b0 \u2212 \u03c6; it passes iff its marker is on or above g");
+  io::draw_angle_axis_label(svg, box, s, "\u03b1 + 90\u00b0 \u2212 \u03c6, degrees (gap-trap orientation)");
+  io::draw_value_axis_label(svg, box, s, "safe width, part units");
   svg.end_group();
 }
 
@@ -227,19 +158,14 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
   (void)push;
   const Guillotine_trap& trap = design.trap;
   const double diameter = part.diameter();
-  Scale s;
-  s.unit = diameter;
-  s.font = 0.11 * s.unit;
-  s.line = 0.006 * s.unit;
+  const Drawing_scale s(diameter);
   const Palette c;
   Svg_writer svg(diameter / 2000);
   svg.set_title("guillotine trap for " + part.name() + ": phi " + decimal(trap.phi_degrees, 1) + " degrees, g " +
                 length_text(trap.width));
 
   // The part in each stable orientation, resting on the wall, one after another.
-  const double cx = part.center_of_mass().x.get_d(), cy = part.center_of_mass().y.get_d();
-  std::vector<Svg_point> part_frame;
-  for (const auto& v : part.vertices()) part_frame.push_back({v.x.get_d() - cx, v.y.get_d() - cy});
+  const std::vector<Svg_point> part_frame = io::part_frame_points(part.vertices(), part.center_of_mass());
   const double gap = 0.3 * diameter;
   std::vector<Placed_part> parts;
   double cursor = 0, tallest = 0;
@@ -249,7 +175,7 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
     double x_low = std::numeric_limits<double>::infinity(), x_high = -x_low, y_low = x_low, y_high = -x_low;
     std::vector<Svg_point> turned;
     for (const auto& p : part_frame) {
-      const Svg_point r = rotated(p, o.alpha_degrees);
+      const Svg_point r = io::rotated(p, o.alpha_degrees);
       turned.push_back(r);
       x_low = std::min(x_low, r.x), x_high = std::max(x_high, r.x);
       y_low = std::min(y_low, r.y), y_high = std::max(y_high, r.y);
@@ -302,8 +228,8 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
     const Svg_point normal{std::sin(phi), -std::cos(phi)};
     const Svg_point across{mid.x + trap.width * normal.x, mid.y + trap.width * normal.y};
     const Svg_point centre{(mid.x + across.x) / 2, (mid.y + across.y) / 2};
-    arrow(svg, centre, across, s.font * 0.35, dimension);
-    arrow(svg, centre, mid, s.font * 0.35, dimension);
+    io::draw_arrow(svg, centre, across, s.font * 0.35, dimension);
+    io::draw_arrow(svg, centre, mid, s.font * 0.35, dimension);
     svg.text({across.x + normal.x * s.font * 0.5 + s.font * 0.4, across.y + normal.y * s.font * 0.5 - s.font * 0.35},
              "g = " + length_text(trap.width), label);
     // phi, from the travel direction to the first line.
@@ -326,7 +252,6 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
   svg.end_group();
 
   // The parts.
-  const Svg_style com_dot{"com", "none", 0, "black"};
   Svg_text_style index_label{"part-label", s.font * 0.9};
   index_label.anchor = Svg_anchor::middle;
   index_label.bold = true;
@@ -340,7 +265,7 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
     Svg_style outline{"part", o.passes ? c.pass_line : c.fall_line, s.line * 1.5, o.passes ? c.pass_fill : c.fall_fill};
     if (disagrees) outline.dash = {s.line * 6, s.line * 4};
     svg.polygon(p.outline, outline);
-    svg.circle(p.com, s.font * 0.12, com_dot);
+    io::draw_center_of_mass(svg, p.com, s);
     Svg_text_style t = index_label;
     t.fill = o.passes ? c.pass_line : c.fall_line;
     const double centre = (p.x_low + p.x_high) / 2;
@@ -355,7 +280,7 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
 
   // Travel direction, above the track.
   const double travel_y = track_width + 0.35 * diameter;
-  arrow(svg, {0, travel_y}, {0.8 * diameter, travel_y}, s.font * 0.5, Svg_style{"travel", c.wall, s.line * 2});
+  io::draw_arrow(svg, {0, travel_y}, {0.8 * diameter, travel_y}, s.font * 0.5, Svg_style{"travel", c.wall, s.line * 2});
   Svg_text_style travel{"label", s.font * 0.85};
   svg.text({0.8 * diameter + s.font * 0.6, travel_y - s.font * 0.3}, "travel (+x)", travel);
 

@@ -1,4 +1,4 @@
-partfeed_add_test(test_cli SOURCES run_command.cpp test_analyze.cpp test_fence_design_cli.cpp test_bad_input.cpp test_svg_output.cpp
+partfeed_add_test(test_cli SOURCES run_command.cpp scratch_folder.cpp test_analyze.cpp test_fence_design_cli.cpp test_bad_input.cpp test_svg_output.cpp
   test_guillotine_trap_cli.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(test_cli fence_design guillotine_trap)

@@ -6,19 +6,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "run_command.h"
+#include "scratch_folder.h"
+#include "support/svg_inspection.h"
 
-using partfeed::test::run_command;
-namespace fs = std::filesystem;
+using namespace partfeed::test;
 
 namespace {
 
@@ -80,78 +78,6 @@ void check_designed(const nlohmann::json& json) {
   }
   if (json["stable_orientations"].size() > 1) CHECK(strongest_other == Approx(width_lo).epsilon(1e-9));
 }
-
-// Tags nest and close; returns what went wrong, or "" when all is well.
-std::string tag_problem(const std::string& xml) {
-  std::vector<std::string> open;
-  for (std::size_t at = xml.find('<'); at != std::string::npos; at = xml.find('<', at + 1)) {
-    const std::size_t end = xml.find('>', at);
-    if (end == std::string::npos) return "a tag never ends";
-    const std::string tag = xml.substr(at + 1, end - at - 1);
-    if (tag.empty()) return "an empty tag";
-    if (tag[0] == '?' || tag[0] == '!') continue;
-    if (tag[0] == '/') {
-      const std::string name = tag.substr(1);
-      if (open.empty() || open.back() != name) return "</" + name + "> closes nothing open";
-      open.pop_back();
-    } else if (tag.back() != '/') {
-      open.push_back(tag.substr(0, tag.find_first_of(" \n/")));
-    }
-    at = end;
-  }
-  return open.empty() ? "" : "<" + open.back() + "> never closed";
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
-}
-
-// The SVG text of the group with this id, up to its </g>.
-std::string group(const std::string& svg, const std::string& id) {
-  const auto at = svg.find("id=\"" + id + "\"");
-  if (at == std::string::npos) return "";
-  return svg.substr(at, svg.find("</g>", at) - at);
-}
-
-// The points of the first polygon with this class inside `text` (SVG frame: y down).
-std::vector<std::pair<double, double>> polygon_points(const std::string& text, const std::string& css_class) {
-  std::vector<std::pair<double, double>> points;
-  const auto at = text.find("<polygon class=\"" + css_class + "\"");
-  if (at == std::string::npos) return points;
-  const auto begin = text.find("points=\"", at) + 8;
-  std::istringstream in(text.substr(begin, text.find('"', begin) - begin));
-  for (std::string pair; in >> pair;) {
-    const auto comma = pair.find(',');
-    points.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
-  }
-  return points;
-}
-
-class Scratch_folder {
- public:
-  Scratch_folder() {
-    char name[] = "/tmp/partfeed_trap_test_XXXXXX";
-    if (!mkdtemp(name)) throw std::runtime_error("cannot create a scratch folder");
-    path_ = name;
-  }
-  ~Scratch_folder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  Scratch_folder(const Scratch_folder&) = delete;
-  Scratch_folder& operator=(const Scratch_folder&) = delete;
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
- private:
-  std::string path_;
-};
 
 }  // namespace
 

@@ -3,7 +3,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,41 +13,15 @@
 #include <vector>
 
 #include "run_command.h"
+#include "scratch_folder.h"
 
 using partfeed::test::run_command;
+using partfeed::test::Scratch_folder;
 namespace fs = std::filesystem;
 
 namespace {
 
 std::string part(const char* name) { return std::string(PARTFEED_DATA_DIR) + "/parts/" + name; }
-
-// A fresh folder, removed with everything in it at the end of the test.
-class Scratch_folder {
- public:
-  Scratch_folder() {
-    char name[] = "/tmp/partfeed_svg_test_XXXXXX";
-    if (!mkdtemp(name)) throw std::runtime_error("cannot create a scratch folder");
-    path_ = name;
-  }
-  ~Scratch_folder() {
-    std::error_code ignored;
-    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ignored);
-    fs::remove_all(path_, ignored);
-  }
-  Scratch_folder(const Scratch_folder&) = delete;
-  Scratch_folder& operator=(const Scratch_folder&) = delete;
-
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-  const std::string& path() const { return path_; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
- private:
-  std::string path_;
-};
 
 }  // namespace
 

@@ -15,8 +15,12 @@
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
 #include "partfeed/svg_writer.h"
+#include "support/svg_inspection.h"
 
 using namespace partfeed;
+using partfeed::test::attribute_of;
+using partfeed::test::count;
+using partfeed::test::tag_problem;
 
 namespace {
 
@@ -36,47 +40,6 @@ Designed_part designed(const std::string& file) {
 const Designed_part& seed() {
   static const Designed_part seed = designed("seed000_example.json");
   return seed;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
-}
-
-// Tags nest and close; returns what went wrong, or "" when all is well.
-std::string tag_problem(const std::string& xml) {
-  std::vector<std::string> open;
-  for (std::size_t at = xml.find('<'); at != std::string::npos; at = xml.find('<', at + 1)) {
-    const std::size_t end = xml.find('>', at);
-    if (end == std::string::npos) return "a tag never ends";
-    const std::string tag = xml.substr(at + 1, end - at - 1);
-    if (tag.empty()) return "an empty tag";
-    if (tag[0] == '?' || tag[0] == '!') continue;
-    if (tag[0] == '/') {
-      const std::string name = tag.substr(1);
-      if (open.empty() || open.back() != name) return "</" + name + "> closes nothing open";
-      open.pop_back();
-    } else if (tag.back() != '/') {
-      open.push_back(tag.substr(0, tag.find_first_of(" \n/")));
-    }
-    at = end;
-  }
-  return open.empty() ? "" : "<" + open.back() + "> never closed";
-}
-
-// The values of `attribute` in every element that carries `marker`.
-std::vector<std::string> attribute_of(const std::string& xml, const std::string& marker, const std::string& attribute) {
-  std::vector<std::string> values;
-  for (auto at = xml.find(marker); at != std::string::npos; at = xml.find(marker, at + 1)) {
-    const auto begin = xml.rfind('<', at), end = xml.find('>', at);
-    const std::string element = xml.substr(begin, end - begin);
-    const auto key = element.find(" " + attribute + "=\"");
-    if (key == std::string::npos) continue;
-    const auto value = key + attribute.size() + 3;
-    values.push_back(element.substr(value, element.find('"', value) - value));
-  }
-  return values;
 }
 
 double angle_of(Belt_point from, Belt_point to) {
@@ -113,6 +76,11 @@ TEST_CASE("the SVG writer flips y, prints numbers compactly and escapes text", "
   CHECK_THAT(doc, Catch::Matchers::Contains("A1 1 0 0 0 0,-1"));      // counter-clockwise in the model
   CHECK_THAT(doc, Catch::Matchers::Contains("a &lt; b &amp; c"));
   CHECK(svg.upper_right().y >= 2);
+
+  // Opacity is a fraction: the coordinate resolution (here whole units) must not round it.
+  Svg_writer coarse(5);
+  coarse.polygon({{0, 0}, {1000, 0}, {0, 1000}}, Svg_style{"faint", "black", 10, "red", 0.35});
+  CHECK_THAT(coarse.document(0), Catch::Matchers::Contains("opacity=\"0.35\""));
 
   Svg_writer open;
   open.begin_group("never closed");

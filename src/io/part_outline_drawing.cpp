@@ -1,0 +1,38 @@
+#include "io/part_outline_drawing.h"
+
+#include <cmath>
+
+#include "io/radians.h"
+
+namespace partfeed {
+namespace io {
+
+std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& points, const Rational_point& center_of_mass) {
+  std::vector<Svg_point> out;
+  out.reserve(points.size());
+  const double cx = center_of_mass.x.get_d(), cy = center_of_mass.y.get_d();
+  for (const auto& v : points) out.push_back({v.x.get_d() - cx, v.y.get_d() - cy});
+  return out;
+}
+
+Svg_point rotated(Svg_point p, double degrees) {
+  const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees));
+  return {p.x * c - p.y * s, p.x * s + p.y * c};
+}
+
+std::vector<Svg_point> placed(const std::vector<Svg_point>& part_frame, double rotation_degrees, Svg_point at) {
+  std::vector<Svg_point> out;
+  out.reserve(part_frame.size());
+  for (const auto& p : part_frame) {
+    const Svg_point r = rotated(p, rotation_degrees);
+    out.push_back({r.x + at.x, r.y + at.y});
+  }
+  return out;
+}
+
+void draw_center_of_mass(Svg_writer& svg, Svg_point at, const Drawing_scale& scale) {
+  svg.circle(at, scale.font * 0.12, Svg_style{"com", "none", 0, "black"});
+}
+
+}  // namespace io
+}  // namespace partfeed

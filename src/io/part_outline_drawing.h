@@ -1,0 +1,27 @@
+#pragma once
+// A part on a drawing: its outline in the part frame (centre of mass at the
+// origin, in doubles), turned and moved to where the drawing shows it.
+
+#include <vector>
+
+#include "io/drawing_scale.h"
+#include "partfeed/rational.h"
+#include "partfeed/svg_writer.h"
+
+namespace partfeed {
+namespace io {
+
+// `points` relative to `center_of_mass`.
+std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& points, const Rational_point& center_of_mass);
+
+// `p` turned counter-clockwise about the origin.
+Svg_point rotated(Svg_point p, double degrees);
+
+// Part-frame points turned about the centre of mass, which then goes to `at`.
+std::vector<Svg_point> placed(const std::vector<Svg_point>& part_frame, double rotation_degrees, Svg_point at);
+
+// The black dot that marks a centre of mass.
+void draw_center_of_mass(Svg_writer& svg, Svg_point at, const Drawing_scale& scale);
+
+}  // namespace io
+}  // namespace partfeed

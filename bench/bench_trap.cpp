@@ -5,9 +5,11 @@
 // Markdown table of medians with a fitted growth exponent per column
 // (docs/PERFORMANCE.md keeps the latest one).
 //
-// Usage: bench_trap [--quick] [--max-size N] [--shape ellipse|star]
-//   --quick       sizes 10^2 and 10^3, one repetition: a smoke run for ctest.
-//   --max-size N  largest size timed (default 10^5).
+// Usage: bench_trap [--quick] [--max-size N] [--max-design-size N] [--shape ellipse|star]
+//   --quick              sizes 10^2 and 10^3, one repetition: a smoke run for ctest.
+//   --max-size N         largest size timed (default 10^5).
+//   --max-design-size N  largest size whose whole design is timed (default 10^4:
+//                        above it only the safe function and the sweep).
 
 #include <Eigen/Dense>
 
@@ -59,7 +61,7 @@ double column(const Row& r, int c) {
     case evaluation_column: return r.evaluation;
     case table_column: return r.table;
     case design_column: return r.design;
-    case total_column: return r.build + r.table + r.design;
+    case total_column: return r.design > 0 ? r.build + r.table + r.design : 0;
     case check_column: return r.check;
     default: return r.sweep;
   }
@@ -88,7 +90,7 @@ std::string ms(double seconds) {
   return text;
 }
 
-Row time_part(const bench::Outline& outline, int repetitions) {
+Row time_part(const bench::Outline& outline, int repetitions, bool with_design) {
   Part_description description = parse_part_json(outline.json, outline.shape + ".json");
   const Part part(std::move(description.vertices), description.center_of_mass, description.name);
   const Push_function push(part);
@@ -104,7 +106,18 @@ Row time_part(const bench::Outline& outline, int repetitions) {
                      for (int k = 0; k < 100; ++k) sink = sink + (*safe)(1.8 * k + 0.3);
                    }) / 100;
   row.table = median_seconds(repetitions, [&] { safe.emplace(part); }, [&] { sink = sink + safe->samples()[0]; });
+  trap_check::Outline sweep_outline;
+  for (const auto& v : part.vertices())
+    sweep_outline.vertices.push_back({Rational(v.x - part.center_of_mass().x).get_d(),
+                                      Rational(v.y - part.center_of_mass().y).get_d()});
+  row.sweep = median_seconds(repetitions, [] {}, [&] {
+    sink = sink + trap_check::sweep_safe_width(sweep_outline, 0.3, trap_check::Safety_rule::support_segment).lower;
+  });
   Trap_design design;
+  if (!with_design) {
+    row.outcome = "design not timed";
+    return row;
+  }
   row.design = median_seconds(repetitions, [] {}, [&] { design = design_guillotine_trap(part, push, *safe); });
   row.outcome = design.status == Trap_status::designed
                     ? "fed " + std::to_string(design.preferred) + (design.verified ? ", verified" : ", NOT verified")
@@ -114,13 +127,6 @@ Row time_part(const bench::Outline& outline, int repetitions) {
       check_guillotine_trap(part, push, design.trap.phi_degrees, design.trap.width);
     });
   }
-  trap_check::Outline sweep_outline;
-  for (const auto& v : part.vertices())
-    sweep_outline.vertices.push_back({Rational(v.x - part.center_of_mass().x).get_d(),
-                                      Rational(v.y - part.center_of_mass().y).get_d()});
-  row.sweep = median_seconds(repetitions, [] {}, [&] {
-    sink = sink + trap_check::sweep_safe_width(sweep_outline, 0.3, trap_check::Safety_rule::support_segment).lower;
-  });
   return row;
 }
 
@@ -129,6 +135,7 @@ Row time_part(const bench::Outline& outline, int repetitions) {
 int main(int argc, char** argv) {
   bool quick = false;
   std::size_t max_size = 100000;
+  std::size_t max_design_size = 10000;
   std::string only_shape;
   std::string command = "bench_trap";
   for (int i = 1; i < argc; ++i) {
@@ -139,11 +146,14 @@ int main(int argc, char** argv) {
     } else if (arg == "--max-size" && i + 1 < argc) {
       max_size = std::stoul(argv[++i]);
       command += std::string(" ") + argv[i];
+    } else if (arg == "--max-design-size" && i + 1 < argc) {
+      max_design_size = std::stoul(argv[++i]);
+      command += std::string(" ") + argv[i];
     } else if (arg == "--shape" && i + 1 < argc) {
       only_shape = argv[++i];
       command += " " + only_shape;
     } else {
-      std::cerr << "usage: bench_trap [--quick] [--max-size N] [--shape ellipse|star]\n";
+      std::cerr << "usage: bench_trap [--quick] [--max-size N] [--max-design-size N] [--shape ellipse|star]\n";
       return arg == "--help" ? 0 : 2;
     }
   }
@@ -155,7 +165,8 @@ int main(int argc, char** argv) {
     if (!only_shape.empty() && only_shape != shape) continue;
     for (std::size_t n : sizes) {
       const int repetitions = quick ? 1 : n <= 1000 ? 5 : n <= 10000 ? 3 : 1;
-      rows.push_back(time_part(std::string(shape) == "ellipse" ? bench::ellipse(n) : bench::star(n), repetitions));
+      rows.push_back(time_part(std::string(shape) == "ellipse" ? bench::ellipse(n) : bench::star(n), repetitions,
+                               n <= max_design_size));
       std::cerr << "bench_trap: " << shape << " " << n << " done\n";
     }
   }
@@ -187,8 +198,9 @@ int main(int argc, char** argv) {
       if (r.shape != shape) continue;
       any = true;
       out << "| " << r.shape << " | " << r.vertices << " | " << r.stable << " | " << r.cones << " | " << ms(r.build)
-          << " | " << ms(r.evaluation) << " | " << ms(r.table) << " | " << ms(r.design) << " | "
-          << ms(r.build + r.table + r.design) << " | " << (r.check > 0 ? ms(r.check) : "–") << " | " << ms(r.sweep)
+          << " | " << ms(r.evaluation) << " | " << ms(r.table) << " | " << (r.design > 0 ? ms(r.design) : "–") << " | "
+          << (r.design > 0 ? ms(r.build + r.table + r.design) : "–") << " | " << (r.check > 0 ? ms(r.check) : "–")
+          << " | " << ms(r.sweep)
           << " | " << r.outcome << " |\n";
     }
     if (!any) continue;

@@ -1,8 +1,10 @@
 // The choice of a guillotine trap on F_safe (MODEL.md section 4): every
 // allowed shift s = 90 deg - phi is searched, not only those that put the
 // preferred orientation on a maximum of F_safe (the seed's incomplete rule),
-// and the shift that gives the preferred orientation the widest lead over
-// all others is taken, with the width in the middle of that lead.
+// by branch and bound on the preferred orientation's lead over all others.
+// phi is then set in the middle of the range over which a cut of the width
+// in the middle of that lead provably feeds, and the width in the middle of
+// its range there; the brute-force check confirms the result.
 
 #include <algorithm>
 #include <array>

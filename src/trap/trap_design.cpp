@@ -288,135 +288,163 @@ void evaluate_design(const Part& part, const Push_function& push, const Safe_fun
     if (design.orientations[j].passes != check.orientations[j].passes) design.verified = false;
 }
 
-Trap_design design_for(const Part& part, const Push_function& push, const Safe_function& safe, int preferred,
-                       const Trap_options& options) {
-  Trap_design design;
-  design.preferred = preferred;
-  design.orientations = describe_orientations(push);
+// The exact reasons for no trap, decided before any safe width is
+// evaluated: nothing to reject, or a parallel twin that F_safe's period makes
+// indistinguishable. Fills `design` and returns true when one applies.
+bool no_trap_exactly(const Push_function& push, std::size_t p, Trap_design& design) {
   const auto& stable = push.stable_orientations();
-  const std::size_t p = static_cast<std::size_t>(preferred - 1);
-
   if (stable.size() == 1) {
     design.reason = No_trap_reason::single_orientation;
     design.message = "the part has a single stable orientation: every part already arrives in it, no trap is needed";
-    return design;
+    return true;
   }
   for (std::size_t j = 0; j < stable.size(); ++j) {
     if (j != p && stable[j].contact_normal == stable[p].contact_normal.opposite()) {
       design.reason = No_trap_reason::parallel_stable_edges;
       design.parallel_to = stable[j].index;
-      design.message = orientation_name(preferred) + " rests on an edge parallel to that of " +
+      design.message = orientation_name(design.preferred) + " rests on an edge parallel to that of " +
                        orientation_name(stable[j].index) +
                        " (180 degrees apart): F_safe has period 180 degrees, so no guillotine trap can pass one "
                        "and drop the other";
-      return design;
+      return true;
     }
   }
+  return false;
+}
 
+// Safe widths are evaluated in doubles: a part far longer than it is wide
+// has features that rounding at its length swamps, and neither the search
+// nor the brute-force check could tell its orientations apart.
+void check_proportions(const Part& part) {
+  const double width = hull_width(part);
+  if (width * max_aspect_ratio >= part.diameter()) return;
+  std::ostringstream out;
+  out << "the part is " << part.diameter() / width << " times as long as it is wide; guillotine-trap design "
+      << "evaluates safe widths in double precision and needs a ratio below " << max_aspect_ratio;
+  throw Limit_exceeded(out.str());
+}
 
-  // Allowed shifts s = 90 - phi.
-  const double margin_angle = options.min_trap_angle_degrees;
-  const double low = options.gap_only ? 0 : margin_angle - 90, high = options.gap_only ? 0 : 90 - margin_angle;
-  const bool open_ends = !options.gap_only && margin_angle == 0;
-  // phi = 0 and 180 are not cuts: with open ends the ranges stop short.
-  const double lowest = open_ends ? -90 + 1e-9 : low, highest = open_ends ? 90 - 1e-9 : high;
+// The shifts s = 90 - phi that the options allow: [low, high], and the
+// closed range [lowest, highest] the searches may use (phi = 0 and 180 are
+// not cuts, so with open ends they stop just short).
+struct Allowed_shifts {
+  double low = 0, high = 0, lowest = 0, highest = 0;
+  bool gap_only = false;
 
+  explicit Allowed_shifts(const Trap_options& options) : gap_only(options.gap_only) {
+    if (gap_only) return;
+    low = options.min_trap_angle_degrees - 90;
+    high = 90 - options.min_trap_angle_degrees;
+    const bool open_ends = options.min_trap_angle_degrees == 0;
+    lowest = open_ends ? -90 + 1e-9 : low;
+    highest = open_ends ? 90 - 1e-9 : high;
+  }
+};
+
+struct Shift_scan {
+  std::vector<std::pair<double, Shift_values>> ranked;  // the best few shifts, largest lead first
+  bool budget_reached = false;
+};
+
+// The candidate shifts. On the grid of table steps the interpolated lead is
+// within the slack of the true one, and between grid points the true lead
+// moves by at most the slack more: an interval whose ends' interpolated
+// leads are both below least_lead - 2 slack holds no trap. The others are
+// examined directly, most promising first, halving while the Lipschitz bound
+// leaves room for a lead above both least_lead and the best found by more
+// than the slack (branch and bound on the largest lead, to within the slack:
+// phi is centred in its range next, so the last fraction of lead is not
+// worth the evaluations), to a depth of 1/64 of a step and within a budget
+// of evaluations (a part whose orientations tie over long stretches would
+// otherwise be halved everywhere).
+Shift_scan scan_shifts(const Shift_search& search, const Allowed_shifts& allowed, double radius,
+                       double least_lead) {
+  Shift_scan scan;
+  std::vector<std::pair<double, double>> found;  // (shift, direct lead)
+  if (allowed.gap_only) {
+    scan.ranked.push_back({0.0, search.direct(0)});
+    return scan;
+  }
+  const double step = Safe_function::sample_step_degrees();
+  const double slack = search.slack();
+  std::vector<double> grid;
+  for (double s = allowed.low; s <= allowed.high + 1e-12; s += step) grid.push_back(std::min(s, allowed.high));
+  if (grid.back() < allowed.high) grid.push_back(allowed.high);
+  grid.front() = allowed.lowest;
+  grid.back() = allowed.highest;
+  std::vector<double> interpolated;
+  for (double shift : grid) interpolated.push_back(search.interpolated(shift).lead());
+  double best_found = -INFINITY;
+  auto lead_of = [&](double shift) {
+    const double lead = search.direct(shift).lead();
+    found.push_back({shift, lead});
+    best_found = std::max(best_found, lead);
+    return lead;
+  };
+  auto worth = [&](double bound) { return bound > std::max(least_lead, best_found + slack); };
+  // Most promising intervals first, so that a budget cut leaves the rest.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i)
+    if (std::max(interpolated[i], interpolated[i + 1]) + 2 * slack > least_lead) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return std::max(interpolated[x], interpolated[x + 1]) > std::max(interpolated[y], interpolated[y + 1]);
+  });
+  std::function<void(double, double, double, double, int)> examine = [&](double a, double b, double la, double lb,
+                                                                        int depth) {
+    if (!worth(0.5 * (la + lb) + 2 * radius * std::fabs(b - a) * degree) || depth == 6) return;
+    if (search.evaluations() > max_search_evaluations) {
+      scan.budget_reached = true;
+      return;
+    }
+    const double middle = 0.5 * (a + b);
+    const double lm = lead_of(middle);
+    examine(a, middle, la, lm, depth + 1);
+    examine(middle, b, lm, lb, depth + 1);
+  };
+  for (std::size_t i : order) {
+    if (!worth(std::max(interpolated[i], interpolated[i + 1]) + 2 * slack)) continue;
+    const double la = lead_of(grid[i]), lb = lead_of(grid[i + 1]);
+    examine(grid[i], grid[i + 1], la, lb, 0);
+  }
+  if (found.empty()) lead_of(grid.front());
+  // Polish the best few within the step around them.
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  const std::size_t polished = std::min<std::size_t>(found.size(), refinement_candidates);
+  for (std::size_t k = 0; k < polished; ++k) {
+    if (found[k].second <= least_lead - slack) break;
+    const double refined = std::clamp(
+        search.refine(std::max(allowed.low, found[k].first - step), std::min(allowed.high, found[k].first + step)),
+        allowed.lowest, allowed.highest);
+    found.push_back({refined, search.direct(refined).lead()});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  for (std::size_t k = 0; k < found.size() && scan.ranked.size() < refinement_candidates; ++k)
+    if (scan.ranked.empty() || std::fabs(found[k].first - scan.ranked.back().first) > step)
+      scan.ranked.push_back({found[k].first, search.direct(found[k].first)});
+  return scan;
+}
+
+Trap_design design_for(const Part& part, const Push_function& push, const Safe_function& safe, int preferred,
+                       const Trap_options& options) {
+  Trap_design design;
+  design.preferred = preferred;
+  design.orientations = describe_orientations(push);
+  const std::size_t p = static_cast<std::size_t>(preferred - 1);
+  if (no_trap_exactly(push, p, design)) return design;
+  check_proportions(part);
+
+  const Allowed_shifts allowed(options);
   double radius = 0;
   for (const auto& v : part.hull())
     radius = std::max(radius, std::hypot(Rational(v.x - part.center_of_mass().x).get_d(),
                                          Rational(v.y - part.center_of_mass().y).get_d()));
-  // Safe widths are evaluated in doubles: a part far longer than it is
-  // wide has features that rounding at its length swamps, and neither the
-  // search nor the brute-force check could tell its orientations apart.
-  const double width = hull_width(part);
-  if (!(width * max_aspect_ratio >= part.diameter())) {
-    std::ostringstream out;
-    out << "the part is " << part.diameter() / width << " times as long as it is wide; guillotine-trap design "
-        << "evaluates safe widths in double precision and needs a ratio below " << max_aspect_ratio;
-    throw Limit_exceeded(out.str());
-  }
   // Leads below this are ties to the evaluation and the brute-force check.
   const double least_lead = lead_resolution * part.diameter();
-
   std::vector<double> alphas;
-  for (const auto& s : stable) alphas.push_back(alpha_of(s));
+  for (const auto& s : push.stable_orientations()) alphas.push_back(alpha_of(s));
   const Shift_search search(safe, alphas, p, radius);
-  const double slack = search.slack();
-
-  // Candidate shifts. On the grid of table steps the interpolated lead is
-  // within the slack of the true one, and between grid points the true lead
-  // moves by at most the slack more: an interval whose ends' interpolated
-  // leads are both below least_lead - 2 slack holds no trap. The others are
-  // examined directly, most promising first, halving while the Lipschitz
-  // bound leaves room for a lead above both least_lead and the best found
-  // (branch and bound), to a depth of 1/64 of a step and within a budget of
-  // evaluations (a part whose orientations tie over long stretches would
-  // otherwise be halved everywhere).
-  std::vector<std::pair<double, double>> found;  // (shift, direct lead)
-  bool budget_reached = false;
-  if (options.gap_only) {
-    found.push_back({0.0, search.direct(0).lead()});
-  } else {
-    const double step = Safe_function::sample_step_degrees();
-    std::vector<double> grid;
-    for (double s = low; s <= high + 1e-12; s += step) grid.push_back(std::min(s, high));
-    if (grid.back() < high) grid.push_back(high);
-    grid.front() = lowest;
-    grid.back() = highest;
-    std::vector<double> interpolated;
-    for (double shift : grid) interpolated.push_back(search.interpolated(shift).lead());
-    double best_found = -INFINITY;
-    auto lead_of = [&](double shift) {
-      const double lead = search.direct(shift).lead();
-      found.push_back({shift, lead});
-      best_found = std::max(best_found, lead);
-      return lead;
-    };
-    // An interval is worth halving while its bound exceeds the least lead
-    // and the best found by more than the slack (branch and bound on the
-    // largest lead, to within the slack: phi is centred in its range next,
-    // so the last fraction of lead is not worth the evaluations).
-    auto worth = [&](double bound) { return bound > std::max(least_lead, best_found + slack); };
-    // Most promising intervals first, so that a budget cut leaves the rest.
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i + 1 < grid.size(); ++i)
-      if (std::max(interpolated[i], interpolated[i + 1]) + 2 * slack > least_lead) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-      return std::max(interpolated[x], interpolated[x + 1]) > std::max(interpolated[y], interpolated[y + 1]);
-    });
-    std::function<void(double, double, double, double, int)> examine = [&](double a, double b, double la, double lb,
-                                                                          int depth) {
-      if (!worth(0.5 * (la + lb) + 2 * radius * std::fabs(b - a) * degree) || depth == 6) return;
-      if (search.evaluations() > max_search_evaluations) {
-        budget_reached = true;
-        return;
-      }
-      const double middle = 0.5 * (a + b);
-      const double lm = lead_of(middle);
-      examine(a, middle, la, lm, depth + 1);
-      examine(middle, b, lm, lb, depth + 1);
-    };
-    for (std::size_t i : order) {
-      if (!worth(std::max(interpolated[i], interpolated[i + 1]) + 2 * slack)) continue;
-      const double la = lead_of(grid[i]), lb = lead_of(grid[i + 1]);
-      examine(grid[i], grid[i + 1], la, lb, 0);
-    }
-    if (found.empty()) found.push_back({grid.front(), lead_of(grid.front())});
-    // Polish the best few within the step around them.
-    std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
-    const std::size_t polished = std::min<std::size_t>(found.size(), refinement_candidates);
-    for (std::size_t k = 0; k < polished; ++k) {
-      if (found[k].second <= least_lead - slack) break;
-      double refined = search.refine(std::max(low, found[k].first - step), std::min(high, found[k].first + step));
-      refined = std::clamp(refined, lowest, highest);
-      found.push_back({refined, search.direct(refined).lead()});
-    }
-  }
-  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
-  std::vector<std::pair<double, Shift_values>> ranked;
-  for (std::size_t k = 0; k < found.size() && ranked.size() < refinement_candidates; ++k)
-    if (ranked.empty() || std::fabs(found[k].first - ranked.back().first) > Safe_function::sample_step_degrees())
-      ranked.push_back({found[k].first, search.direct(found[k].first)});
+  const Shift_scan scan = scan_shifts(search, allowed, radius, least_lead);
+  const auto& ranked = scan.ranked;
 
   const Shift_values best = ranked.front().second;
   design.trap.phi_degrees = 90 - ranked.front().first;
@@ -428,7 +456,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
         << orientation_name(preferred)
         << " a wider safe width than every other orientation; at the best, phi = " << design.trap.phi_degrees
         << " degrees, it falls short by " << std::max(0.0, -best.lead());
-    if (budget_reached)
+    if (scan.budget_reached)
       out << " (the search stopped after " << max_search_evaluations
           << " evaluations: the orientations nearly tie over long stretches of cut angles)";
     design.message = out.str();
@@ -448,8 +476,8 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     };
     set_width(v);
     if (!options.gap_only) {
-      shift_low = search.feeding_end(shift, trap.width, lowest);
-      shift_high = search.feeding_end(shift, trap.width, highest);
+      shift_low = search.feeding_end(shift, trap.width, allowed.lowest);
+      shift_high = search.feeding_end(shift, trap.width, allowed.highest);
       // The shift of largest lead may sit near an end of its feeding range
       // (or on the allowed limit): set phi at the middle of that range so
       // that both tolerances are useful, and the width at the middle of its
@@ -459,8 +487,8 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
       if (at_middle.lead() > least_lead) {
         shift = middle;
         set_width(at_middle);
-        shift_low = search.feeding_end(shift, trap.width, lowest);
-        shift_high = search.feeding_end(shift, trap.width, highest);
+        shift_low = search.feeding_end(shift, trap.width, allowed.lowest);
+        shift_high = search.feeding_end(shift, trap.width, allowed.highest);
       }
     }
     trap.phi_degrees = 90 - shift;

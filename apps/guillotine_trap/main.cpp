@@ -137,10 +137,10 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       const Job& job = jobs[i];
       if (output == Output_format::json) {
-        std::cout << trap_design_json(job.part, *job.push, *job.safe, job.design, options) << "\n";
+        std::cout << trap_design_json(job.part, *job.push, job.design, options) << "\n";
       } else {
         if (i > 0) std::cout << "\n";
-        std::cout << trap_design_text(job.part, *job.push, *job.safe, job.design, options);
+        std::cout << trap_design_text(job.part, *job.push, job.design, options);
       }
       if (job.design.status != Trap_status::designed) status = no_design;
     }

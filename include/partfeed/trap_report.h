@@ -8,7 +8,6 @@
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
-#include "partfeed/safe_function.h"
 
 namespace partfeed {
 
@@ -21,10 +20,10 @@ const char* no_trap_reason_name(No_trap_reason reason);
 // trap (phi and g with their ranges and tolerances, the opening along the
 // track) and the brute-force verification; or the reason no trap exists.
 // `options` only words the header (how the orientation was chosen, which cut
-// angles were allowed). `safe` gives the safe widths at the best phi found
-// when no allowed phi separates the preferred orientation.
-std::string trap_design_text(const Part& part, const Push_function& push, const Safe_function& safe,
-                             const Trap_design& design, const Trap_options& options = {});
+// angles were allowed). When no allowed phi separates the preferred
+// orientation, the safe widths shown are those at the best phi found.
+std::string trap_design_text(const Part& part, const Push_function& push, const Trap_design& design,
+                             const Trap_options& options = {});
 
 // {"part": NAME, "status": "designed" | "no_trap", "preferred": p,
 //  "stable_orientations": [{"index", "contact_normal_deg", "alpha_deg",
@@ -34,7 +33,7 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
 //  "verified": bool, "physical_disagreements": [...], ...} on one line.
 // no_trap adds "reason", "message" and, by reason, "parallel_to" or
 // "best_phi_deg" and "best_shortfall".
-std::string trap_design_json(const Part& part, const Push_function& push, const Safe_function& safe,
-                             const Trap_design& design, const Trap_options& options = {});
+std::string trap_design_json(const Part& part, const Push_function& push, const Trap_design& design,
+                             const Trap_options& options = {});
 
 }  // namespace partfeed

@@ -35,18 +35,13 @@ bool disagrees(const Trap_design& design, int index) {
 }
 
 // The safe widths shown: at the design, or at the best phi found when no phi
-// separates (the library leaves them unset then); none otherwise.
-std::vector<std::optional<double>> shown_safe_widths(const Safe_function& safe, const Trap_design& design) {
+// separates; none when no width was evaluated (an exact no-trap answer).
+std::vector<std::optional<double>> shown_safe_widths(const Trap_design& design) {
   std::vector<std::optional<double>> widths;
-  const double shift = 90 - design.trap.phi_degrees;
-  for (const Trap_orientation& o : design.orientations) {
-    if (design.status == Trap_status::designed)
-      widths.emplace_back(o.safe_width);
-    else if (design.reason == No_trap_reason::no_separating_shift)
-      widths.emplace_back(safe(o.alpha_degrees + shift));
-    else
-      widths.emplace_back(std::nullopt);
-  }
+  const bool evaluated =
+      design.status == Trap_status::designed || design.reason == No_trap_reason::no_separating_shift;
+  for (const Trap_orientation& o : design.orientations)
+    widths.push_back(evaluated ? std::optional<double>(o.safe_width) : std::nullopt);
   return widths;
 }
 
@@ -76,11 +71,11 @@ const char* no_trap_reason_name(No_trap_reason reason) {
   return "none";
 }
 
-std::string trap_design_json(const Part& part, const Push_function& push, const Safe_function& safe,
-                             const Trap_design& design, const Trap_options& options) {
+std::string trap_design_json(const Part& part, const Push_function& push, const Trap_design& design,
+                             const Trap_options& options) {
   const int digits = length_digits(part, 10);
   const bool designed = design.status == Trap_status::designed;
-  const auto widths = shown_safe_widths(safe, design);
+  const auto widths = shown_safe_widths(design);
   nlohmann::json out;
   out["part"] = part.name();
   out["status"] = designed ? "designed" : "no_trap";
@@ -142,11 +137,11 @@ std::string trap_design_json(const Part& part, const Push_function& push, const 
   return out.dump();
 }
 
-std::string trap_design_text(const Part& part, const Push_function& push, const Safe_function& safe,
-                             const Trap_design& design, const Trap_options& options) {
+std::string trap_design_text(const Part& part, const Push_function& push, const Trap_design& design,
+                             const Trap_options& options) {
   const int digits = length_digits(part, 5);
   const bool designed = design.status == Trap_status::designed;
-  const auto widths = shown_safe_widths(safe, design);
+  const auto widths = shown_safe_widths(design);
   std::ostringstream out;
   out << "part " << part.name() << ": " << push.size() << (push.size() == 1 ? " stable orientation" : " stable orientations")
       << ", symmetry order " << push.symmetry_order() << "\n";

@@ -14,7 +14,6 @@
 //   --quick        sizes 10^2 and 10^3, one repetition: a smoke run for ctest.
 //   --shape, --size, --repetitions  one outline only, e.g. under a profiler.
 
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <chrono>
@@ -40,6 +39,7 @@
 #endif
 
 #include "bench_outlines.h"
+#include "bench_report.h"
 #include "machine.h"
 #include "median_timing.h"
 #include "partfeed/convex_hull.h"
@@ -129,21 +129,13 @@ Result measure(const Outline& outline, int repetitions) {
 
 // Least-squares slope of log(time) against log(size): t ~ n^slope.
 double growth_exponent(const std::vector<Result>& results, const std::string& shape, std::size_t stage) {
-  std::vector<const Result*> rows;
-  for (const auto& r : results)
-    if (r.shape == shape) rows.push_back(&r);
-  if (rows.size() < 2) return NAN;
-  Eigen::MatrixXd design(static_cast<Eigen::Index>(rows.size()), 2);
-  Eigen::VectorXd log_time(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto row = static_cast<Eigen::Index>(i);
-    const double seconds = stage < stage_count ? rows[i]->seconds[stage] : rows[i]->total();
-    design(row, 0) = std::log(static_cast<double>(rows[i]->size));
-    design(row, 1) = 1.0;
-    log_time(row) = std::log(std::max(seconds, 1e-9));
+  std::vector<double> sizes, seconds;
+  for (const auto& r : results) {
+    if (r.shape != shape) continue;
+    sizes.push_back(static_cast<double>(r.size));
+    seconds.push_back(stage < stage_count ? r.seconds[stage] : r.total());
   }
-  const Eigen::Vector2d fit = design.colPivHouseholderQr().solve(log_time);
-  return fit(0);
+  return partfeed::bench::growth_exponent(sizes, seconds);
 }
 
 // ---------------------------------------------------------------- machine
@@ -156,36 +148,10 @@ using partfeed::bench::utc_date;
 
 // ---------------------------------------------------------------- output
 
-std::string milliseconds(double seconds) {
-  const double ms = seconds * 1e3;
-  char text[32];
-  if (ms >= 100)
-    std::snprintf(text, sizeof(text), "%.0f", ms);
-  else if (ms >= 10)
-    std::snprintf(text, sizeof(text), "%.1f", ms);
-  else if (ms >= 1)
-    std::snprintf(text, sizeof(text), "%.2f", ms);
-  else
-    std::snprintf(text, sizeof(text), "%.3f", ms);
-  return text;
-}
+using partfeed::bench::milliseconds;
+using partfeed::bench::power_of_ten;
 
-std::string exponent_text(double exponent) {
-  if (std::isnan(exponent)) return "–";
-  char text[16];
-  std::snprintf(text, sizeof(text), "%.2f", exponent);
-  return text;
-}
-
-std::string power_of_ten(std::size_t n) {
-  int e = 0;
-  std::size_t m = n;
-  while (m >= 10 && m % 10 == 0) {
-    m /= 10;
-    ++e;
-  }
-  return m == 1 && e > 0 ? "10^" + std::to_string(e) : std::to_string(n);
-}
+std::string exponent_text(double exponent) { return partfeed::bench::fixed(exponent, 2); }
 
 void print_report(const std::vector<Result>& results, const std::vector<std::size_t>& sizes,
                   const std::vector<int>& repetitions, const std::string& command, const std::string& load_before) {

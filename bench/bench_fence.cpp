@@ -29,7 +29,6 @@
 //                  profiler, or to compare two builds back to back; with
 //                  --no-guard the designs run in this process).
 
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <chrono>
@@ -68,7 +67,9 @@
 #include <sched.h>
 #endif
 
+#include "bench_report.h"
 #include "machine.h"
+#include "median_timing.h"
 #include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
 #include "partfeed/part.h"
@@ -127,11 +128,8 @@ struct Analysed {
   double analysis_seconds = 0;  // median of Part + Push_function construction
 };
 
-double median(std::vector<double> values) {
-  if (values.empty()) return NAN;
-  std::sort(values.begin(), values.end());
-  const std::size_t m = values.size() / 2;
-  return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+double median(const std::vector<double>& values) {
+  return values.empty() ? NAN : partfeed::bench::median(values);
 }
 
 double mean(const std::vector<double>& values) {
@@ -388,27 +386,9 @@ using partfeed::bench::utc_date;
 
 // ---------------------------------------------------------------- output
 
-std::string milliseconds(double seconds) {
-  if (std::isnan(seconds)) return "–";
-  const double ms = seconds * 1e3;
-  char text[32];
-  if (ms >= 100)
-    std::snprintf(text, sizeof(text), "%.0f", ms);
-  else if (ms >= 10)
-    std::snprintf(text, sizeof(text), "%.1f", ms);
-  else if (ms >= 1)
-    std::snprintf(text, sizeof(text), "%.2f", ms);
-  else
-    std::snprintf(text, sizeof(text), "%.3f", ms);
-  return text;
-}
-
-std::string fixed(double value, int decimals) {
-  if (std::isnan(value)) return "–";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
+using partfeed::bench::fixed;
+using partfeed::bench::growth_exponent;
+using partfeed::bench::milliseconds;
 
 // The time column of a run: milliseconds, or what stopped it.
 std::string time_cell(const Design_run& run) {
@@ -434,21 +414,6 @@ std::string time_cell(const Design_run& run) {
 bool has_statistics(const Design_run& run) { return run.outcome == Outcome::designed || run.outcome == Outcome::no_design; }
 
 std::string verdict(bool met) { return met ? "met" : "**missed**"; }
-
-// Least-squares slope of log(y) against log(x).
-double growth_exponent(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() < 2) return NAN;
-  Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 2);
-  Eigen::VectorXd log_y(static_cast<Eigen::Index>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const auto row = static_cast<Eigen::Index>(i);
-    design(row, 0) = std::log(x[i]);
-    design(row, 1) = 1.0;
-    log_y(row) = std::log(std::max(y[i], 1e-9));
-  }
-  const Eigen::Vector2d fit = design.colPivHouseholderQr().solve(log_y);
-  return fit(0);
-}
 
 // ---------------------------------------------------------------- workloads
 

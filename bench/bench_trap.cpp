@@ -11,7 +11,6 @@
 //   --max-design-size N  largest size whose whole design is timed (default 10^4:
 //                        above it only the safe function and the sweep).
 
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +24,7 @@
 #include <vector>
 
 #include "bench_outlines.h"
+#include "bench_report.h"
 #include "machine.h"
 #include "median_timing.h"
 #include "partfeed/guillotine_trap.h"
@@ -68,27 +68,16 @@ double column(const Row& r, int c) {
 }
 
 double growth_exponent(const std::vector<Row>& rows, const std::string& shape, int c) {
-  std::vector<const Row*> picked;
-  for (const auto& r : rows)
-    if (r.shape == shape && column(r, c) > 0) picked.push_back(&r);
-  if (picked.size() < 2) return NAN;
-  Eigen::MatrixXd design(static_cast<Eigen::Index>(picked.size()), 2);
-  Eigen::VectorXd log_time(static_cast<Eigen::Index>(picked.size()));
-  for (std::size_t i = 0; i < picked.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    design(k, 0) = std::log(static_cast<double>(picked[i]->vertices));
-    design(k, 1) = 1;
-    log_time(k) = std::log(column(*picked[i], c));
+  std::vector<double> sizes, seconds;
+  for (const auto& r : rows) {
+    if (r.shape != shape || !(column(r, c) > 0)) continue;
+    sizes.push_back(static_cast<double>(r.vertices));
+    seconds.push_back(column(r, c));
   }
-  return design.colPivHouseholderQr().solve(log_time)(0);
+  return bench::growth_exponent(sizes, seconds);
 }
 
-std::string ms(double seconds) {
-  char text[32];
-  const double v = seconds * 1e3;
-  std::snprintf(text, sizeof(text), v >= 100 ? "%.0f" : v >= 10 ? "%.1f" : v >= 1 ? "%.2f" : "%.3f", v);
-  return text;
-}
+std::string ms(double seconds) { return bench::milliseconds(seconds); }
 
 Row time_part(const bench::Outline& outline, int repetitions, bool with_design) {
   Part_description description = parse_part_json(outline.json, outline.shape + ".json");
@@ -206,10 +195,7 @@ int main(int argc, char** argv) {
     if (!any) continue;
     out << "| " << shape << " | *growth exponent* | | |";
     for (int c = build_column; c <= sweep_column; ++c) {
-      const double e = growth_exponent(rows, shape, c);
-      char text[16];
-      std::snprintf(text, sizeof(text), "%.2f", e);
-      out << " *" << (std::isnan(e) ? "–" : text) << "* |";
+      out << " *" << bench::fixed(growth_exponent(rows, shape, c), 2) << "* |";
     }
     out << " |\n";
   }

@@ -55,11 +55,5 @@ void design(const std::string& text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > max_input_bytes) return 0;
-  try {
-    design(std::string(reinterpret_cast<const char*>(data), size));
-  } catch (const partfeed::Error&) {
-    // Parse_error, Invalid_part, Invalid_option or Limit_exceeded: documented.
-  }
-  return 0;
+  return partfeed::fuzz::run_designer_input(data, size, max_input_bytes, design);
 }

@@ -14,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/cli.h"
 #include "common/load.h"
+#include "common/part_options.h"
 #include "common/parallel.h"
 #include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
@@ -43,22 +44,16 @@ int main(int argc, char** argv) {
         "orientation (up to the part's symmetry), with each fence's tolerance and tail margin.\n"
         "Belt frame: parts travel toward +y; angles counter-clockwise from +x; fence angle f = psi - 270.\n"
         "Exit status: 0 design found, 1 no design exists (for some part), 2 bad input or usage."};
-    std::vector<std::string> files;
-    bool analyze = false;
-    std::string format = "text";
+    Part_options common;
+    add_part_options(app, common);
+    const auto& files = common.files;
+    const bool& analyze = common.analyze;
+    const double& symmetry_tolerance = common.symmetry_tolerance;
     Fence_options options;
     int final_edge = 0;
     double noise_sigma = 0;
     std::size_t trials = 0;
     std::uint64_t seed = 1;
-    app.add_option("PART", files, "Part files (JSON or WKT); several give one result per part, in order")->required();
-    app.add_flag("--analyze", analyze, "Print the part analysis (hull, stable orientations, symmetry) instead of a design");
-    double symmetry_tolerance = partfeed::default_symmetry_tolerance_degrees;
-    app.add_option("--symmetry-tolerance", symmetry_tolerance,
-                   "Degrees within which the push function counts as symmetric (default 0.01)")
-        ->check(CLI::Range(0.0, 0.999));
-    app.add_option("--format", format, "Output format: text or json (JSON Lines for several parts)")
-        ->check(CLI::IsMember({"text", "json"}));
     app.add_option("--min-fence-angle", options.min_fence_angle_degrees, "Lower bound on |f| in degrees (default 0, open)")
         ->check(CLI::Range(0.0, 90.0));
     app.add_option("--max-fence-angle", options.max_fence_angle_degrees, "Upper bound on |f| in degrees (default 90, open)")
@@ -116,7 +111,7 @@ int main(int argc, char** argv) {
       std::cerr << "fence_design: " << e.what() << " (see --help)\n";
       return bad_input;
     }
-    const Output_format output = format == "json" ? Output_format::json : Output_format::text;
+    const Output_format output = common.output();
     if (!svg_file.empty()) {
       const char* refusal = analyze                 ? "--svg draws a design, not an analysis (--analyze)"
                             : options.unconstrained ? "--svg draws fences on a belt; a push plan (--unconstrained) has none"

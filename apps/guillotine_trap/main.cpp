@@ -13,6 +13,7 @@
 #include "common/atomic_file.h"
 #include "common/cli.h"
 #include "common/load.h"
+#include "common/part_options.h"
 #include "common/parallel.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/push_function.h"
@@ -42,19 +43,13 @@ int main(int argc, char** argv) {
         "every other, with the ranges of phi and g over which it still does.\n"
         "Track frame: parts travel toward +x, the wall is y = 0, the track y > 0; angles counter-clockwise from +x.\n"
         "Exit status: 0 trap designed, 1 no trap exists (for some part), 2 bad input or usage."};
-    std::vector<std::string> files;
-    bool analyze = false;
-    std::string format = "text";
+    Part_options common;
+    add_part_options(app, common);
+    const auto& files = common.files;
+    const bool& analyze = common.analyze;
+    const double& symmetry_tolerance = common.symmetry_tolerance;
     Trap_options options;
     int orientation = 0;
-    app.add_option("PART", files, "Part files (JSON or WKT); several give one result per part, in order")->required();
-    app.add_flag("--analyze", analyze, "Print the part analysis (hull, stable orientations, symmetry) instead of a design");
-    double symmetry_tolerance = partfeed::default_symmetry_tolerance_degrees;
-    app.add_option("--symmetry-tolerance", symmetry_tolerance,
-                   "Degrees within which the push function counts as symmetric (default 0.01)")
-        ->check(CLI::Range(0.0, 0.999));
-    app.add_option("--format", format, "Output format: text or json (JSON Lines for several parts)")
-        ->check(CLI::IsMember({"text", "json"}));
     app.add_option("--orientation", orientation,
                    "Stable orientation to feed (1-based, as --analyze numbers them); default: the most probable one "
                    "that a trap can feed")
@@ -97,7 +92,7 @@ int main(int argc, char** argv) {
       std::cerr << "guillotine_trap: " << e.what() << " (see --help)\n";
       return bad_input;
     }
-    const Output_format output = format == "json" ? Output_format::json : Output_format::text;
+    const Output_format output = common.output();
     if (!svg_file.empty()) {
       const char* refusal = analyze               ? "--svg draws a design, not an analysis (--analyze)"
                             : files.size() != 1   ? "--svg takes one part file"

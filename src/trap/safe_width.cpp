@@ -8,9 +8,6 @@ namespace partfeed::trap_detail {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846264338327950;
-constexpr double half_pi = pi / 2;
-constexpr double two_pi = 2 * pi;
 constexpr std::size_t none = static_cast<std::size_t>(-1);
 // Below this, a reach changes too little along its cone to tell a curve from
 // its corner; the corner (both largest reaches) then stands for the cone.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "partfeed/guillotine_trap.h"
+#include "trap/orientation_on_track.h"
 #include "trap/safety_sweep.h"
 
 namespace partfeed {
@@ -43,11 +44,7 @@ Trap_check check_guillotine_trap(const Part& part, const Push_function& push, do
   const trap_check::Sweep_model model(outline_of(part));
   Trap_check check;
   for (const auto& s : push.stable_orientations()) {
-    Trap_orientation o;
-    o.index = s.index;
-    o.contact_normal_degrees = s.contact_normal.degrees();
-    o.alpha_degrees = std::fmod(270.0 - o.contact_normal_degrees + 360.0, 360.0);
-    o.probability = s.probability;
+    Trap_orientation o = trap_detail::orientation_on_track(s);
     const double alpha = o.alpha_degrees * degree, phi = phi_degrees * degree;
     o.passes = model.passes_trap(alpha, phi, width, Safety_rule::support_segment);
     o.physically_carried = model.passes_trap(alpha, phi, width, Safety_rule::physical);

@@ -18,6 +18,7 @@
 
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
+#include "trap/orientation_on_track.h"
 
 namespace partfeed {
 
@@ -41,12 +42,6 @@ constexpr int golden_iterations = 12;
 // Ends of the feeding ranges, in degrees (reported to three decimals).
 constexpr double range_end_precision = 1e-4;
 
-double wrap_360(double a) {
-  a = std::fmod(a, 360.0);
-  return a < 0 ? a + 360.0 : a;
-}
-
-double alpha_of(const Stable_orientation& s) { return wrap_360(270.0 - s.contact_normal.degrees()); }
 
 // F_safe(alpha_j + s) for every j, from a table (`interpolate`) or directly.
 struct Shift_values {
@@ -259,14 +254,7 @@ double hull_width(const Part& part) {
 
 std::vector<Trap_orientation> describe_orientations(const Push_function& push) {
   std::vector<Trap_orientation> out;
-  for (const auto& s : push.stable_orientations()) {
-    Trap_orientation o;
-    o.index = s.index;
-    o.contact_normal_degrees = s.contact_normal.degrees();
-    o.alpha_degrees = alpha_of(s);
-    o.probability = s.probability;
-    out.push_back(o);
-  }
+  for (const auto& s : push.stable_orientations()) out.push_back(trap_detail::orientation_on_track(s));
   return out;
 }
 
@@ -441,7 +429,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   // Leads below this are ties to the evaluation and the brute-force check.
   const double least_lead = lead_resolution * part.diameter();
   std::vector<double> alphas;
-  for (const auto& s : push.stable_orientations()) alphas.push_back(alpha_of(s));
+  for (const auto& s : push.stable_orientations()) alphas.push_back(trap_detail::alpha_on_track_degrees(s));
   const Shift_search search(safe, alphas, p, radius);
   const Shift_scan scan = scan_shifts(search, allowed, radius, least_lead);
   const auto& ranked = scan.ranked;

@@ -49,6 +49,9 @@ endif()
 add_library(partfeed_warnings INTERFACE)
 target_compile_options(partfeed_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# The version header is generated, so that the version lives in project() alone.
+configure_file(include/partfeed/version.h.in ${PROJECT_BINARY_DIR}/include/partfeed/version.h @ONLY)
+
 add_subdirectory(src)
 if(PARTFEED_FUZZ)
   add_subdirectory(fuzz)
@@ -69,7 +72,8 @@ endif()
 if(PARTFEED_INSTALL)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
-  install(DIRECTORY include/partfeed DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/partfeed DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+  install(FILES ${PROJECT_BINARY_DIR}/include/partfeed/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/partfeed)
   install(EXPORT partfeedTargets NAMESPACE partfeed:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/partfeed)
   configure_package_config_file(cmake/partfeedConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/partfeedConfig.cmake

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
-  python3
+  python3 python3-dev pybind11-dev python3-pytest
   clang-14 libclang-rt-14-dev
 )
 

@@ -5,11 +5,13 @@ add_library(partfeed_core
   outline_checks.cpp
   part.cpp
   push_function.cpp
+  version.cpp
 )
 add_library(partfeed::core ALIAS partfeed_core)
 set_target_properties(partfeed_core PROPERTIES EXPORT_NAME core OUTPUT_NAME partfeed_core)
 target_include_directories(partfeed_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(partfeed_core PUBLIC PkgConfig::GMPXX PRIVATE CGAL::CGAL $<BUILD_INTERFACE:partfeed_warnings>)

@@ -10,6 +10,7 @@ add_library(partfeed::fence ALIAS partfeed_fence)
 set_target_properties(partfeed_fence PROPERTIES EXPORT_NAME fence OUTPUT_NAME partfeed_fence)
 target_include_directories(partfeed_fence PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(partfeed_fence PUBLIC partfeed_core PRIVATE $<BUILD_INTERFACE:partfeed_warnings>)

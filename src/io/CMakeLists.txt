@@ -18,6 +18,7 @@ add_library(partfeed::io ALIAS partfeed_io)
 set_target_properties(partfeed_io PROPERTIES EXPORT_NAME io OUTPUT_NAME partfeed_io)
 target_include_directories(partfeed_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(partfeed_io PUBLIC partfeed_core partfeed_fence partfeed_trap PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:partfeed_warnings>)

@@ -11,6 +11,7 @@ add_library(partfeed::trap ALIAS partfeed_trap)
 set_target_properties(partfeed_trap PROPERTIES EXPORT_NAME trap OUTPUT_NAME partfeed_trap)
 target_include_directories(partfeed_trap PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # star_hull.cpp is the one file here that includes the exact kernel.

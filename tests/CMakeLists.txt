@@ -25,3 +25,39 @@ add_subdirectory(trap)
 if(PARTFEED_BUILD_APPS)
   add_subdirectory(cli)
 endif()
+
+# The installed package, used as a plugin would use it (tests/consumer/):
+# install this build into a scratch prefix, check what was installed, then
+# configure, build and run a separate project against it.
+if(PARTFEED_INSTALL)
+  set(consumer_prefix ${CMAKE_BINARY_DIR}/consumer/prefix)
+  set(consumer_build ${CMAKE_BINARY_DIR}/consumer/build)
+  set(consumer_flags)
+  if(PARTFEED_SANITIZE)
+    set(consumer_flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_C_FLAGS=-fsanitize=address,undefined
+                       -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+  endif()
+  add_test(NAME consumer.install COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${consumer_prefix})
+  add_test(NAME consumer.installed_package
+           COMMAND ${CMAKE_COMMAND} -DPREFIX=${consumer_prefix} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
+  add_test(NAME consumer.configure
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${consumer_build}
+                   -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_PREFIX_PATH=${consumer_prefix}
+                   -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DPARTFEED_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples ${consumer_flags})
+  add_test(NAME consumer.build COMMAND ${CMAKE_COMMAND} --build ${consumer_build})
+  set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP partfeed_installed)
+  set_tests_properties(consumer.installed_package PROPERTIES FIXTURES_REQUIRED partfeed_installed)
+  set_tests_properties(consumer.configure PROPERTIES FIXTURES_REQUIRED partfeed_installed FIXTURES_SETUP consumer_configured
+                       ENVIRONMENT PKG_CONFIG_PATH=${consumer_prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built)
+  foreach(program consumer_shared consumer_static consumer_pkg_config)
+    add_test(NAME consumer.${program} COMMAND ${consumer_build}/${program} ${PARTFEED_DATA_DIR})
+    set_tests_properties(consumer.${program} PROPERTIES FIXTURES_REQUIRED consumer_built
+                         PASS_REGULAR_EXPRESSION "all checks passed")
+  endforeach()
+  add_test(NAME consumer.example_cpp COMMAND ${consumer_build}/example_cpp ${PARTFEED_DATA_DIR}/parts/seed000_example.json)
+  set_tests_properties(consumer.example_cpp PROPERTIES FIXTURES_REQUIRED consumer_built
+                       PASS_REGULAR_EXPRESSION "trap feeds orientation [0-9]+.*verified: yes")
+endif()

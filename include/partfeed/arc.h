@@ -3,10 +3,11 @@
 // with exact end points.
 
 #include "partfeed/direction.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
-class Arc {
+class PARTFEED_API Arc {
  public:
   // Which end points belong to the arc. Basins are half-open [begin, end).
   enum class Ends { open, closed_begin, closed };

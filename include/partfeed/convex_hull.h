@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "partfeed/rational.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -12,7 +13,7 @@ namespace partfeed {
 // lowest point (leftmost among the lowest); collinear points are dropped.
 // Fewer than three points in general position give the points' extreme ones
 // (0, 1 or 2 points).
-std::vector<Rational_point> convex_hull(const std::vector<Rational_point>& points);
+PARTFEED_API std::vector<Rational_point> convex_hull(const std::vector<Rational_point>& points);
 
 // Where `point` lies with respect to `hull`, a strictly convex polygon in
 // counter-clockwise order (as convex_hull returns it). For on_boundary,
@@ -21,6 +22,6 @@ struct Hull_location {
   enum class Kind { inside, on_boundary, outside } kind;
   std::size_t edge = 0;
 };
-Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Rational_point& point);
+PARTFEED_API Hull_location locate_in_convex(const std::vector<Rational_point>& hull, const Rational_point& point);
 
 }  // namespace partfeed

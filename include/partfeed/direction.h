@@ -7,10 +7,11 @@
 #include <string>
 
 #include "partfeed/rational.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
-class Direction {
+class PARTFEED_API Direction {
  public:
   // The angle 0 (the +x axis).
   Direction();
@@ -46,9 +47,9 @@ class Direction {
 
   // Angles are ordered by their value in [0, 360): 359 degrees is greater than
   // 1 degree, and theta and theta + 180 compare correctly.
-  friend bool operator==(const Direction& a, const Direction& b);
+  friend PARTFEED_API bool operator==(const Direction& a, const Direction& b);
   friend bool operator!=(const Direction& a, const Direction& b) { return !(a == b); }
-  friend bool operator<(const Direction& a, const Direction& b);
+  friend PARTFEED_API bool operator<(const Direction& a, const Direction& b);
   friend bool operator>(const Direction& a, const Direction& b) { return b < a; }
   friend bool operator<=(const Direction& a, const Direction& b) { return !(b < a); }
   friend bool operator>=(const Direction& a, const Direction& b) { return !(a < b); }

@@ -13,14 +13,15 @@
 
 #include "partfeed/direction.h"
 #include "partfeed/push_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
 enum class Wall { left, right, none };  // none: a push plan (no belt)
 
-const char* wall_name(Wall wall);
+PARTFEED_API const char* wall_name(Wall wall);
 
-struct Fence_options {
+struct PARTFEED_API Fence_options {
   // Bounds on |f| in degrees; the admissible set is the open interval
   // (max(min_fence_angle, atan(fence_friction)), max_fence_angle).
   double min_fence_angle_degrees = 0;
@@ -101,7 +102,7 @@ struct Fence_design {
 // options.optimisation_precision_degrees). Every design returned has passed
 // verify_fence_design. Throws Invalid_option, and Limit_exceeded when the
 // search reaches options.max_fences or max_states.
-Fence_design design_fences(const Push_function& push, const Fence_options& options = Fence_options());
+PARTFEED_API Fence_design design_fences(const Push_function& push, const Fence_options& options = Fence_options());
 
 // Independent exact check (it shares no code with the search): propagates the
 // whole circle of initial orientations through the fences, with every fence
@@ -109,14 +110,14 @@ Fence_design design_fences(const Push_function& push, const Fence_options& optio
 // symmetry) comes out and that every push direction lies in its wall's range
 // and within the options' limits, and every tolerance and tail margin exceeds
 // the tail lag and the minimum tolerance.
-Fence_verification verify_fence_design(const Push_function& push, const std::vector<Fence>& fences,
+PARTFEED_API Fence_verification verify_fence_design(const Push_function& push, const std::vector<Fence>& fences,
                                        const Fence_options& options = Fence_options());
 
 // Fences set exactly at `push_directions` (in the order the part meets them)
 // with no tolerance: their admissible intervals are the single points, so
 // verify_fence_design checks the nominal design only. Walls follow from psi
 // (Wall::none for a push plan). For checking published or hand-made designs.
-std::vector<Fence> fences_at(const std::vector<Direction>& push_directions, bool push_plan = false);
+PARTFEED_API std::vector<Fence> fences_at(const std::vector<Direction>& push_directions, bool push_plan = false);
 
 struct Fence_noise_result {
   std::size_t trials = 0;
@@ -127,7 +128,7 @@ struct Fence_noise_result {
 // Monte Carlo: each trial draws a uniform initial orientation and perturbs
 // every fence angle by a normal error of `sigma_degrees`. Deterministic for a
 // given seed.
-Fence_noise_result simulate_fence_noise(const Push_function& push, const Fence_design& design, const Fence_options& options,
+PARTFEED_API Fence_noise_result simulate_fence_noise(const Push_function& push, const Fence_design& design, const Fence_options& options,
                                         double sigma_degrees, std::size_t trials, std::uint64_t seed = 1);
 
 }  // namespace partfeed

@@ -21,6 +21,7 @@
 #include "partfeed/fence_design.h"
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -72,7 +73,7 @@ struct Fence_layout {
 // Where the fences of `design` go on the belt. Throws Invalid_option when the
 // design has no fences on walls (no_design, or a push plan) or when
 // options.belt_width is negative, not finite, or not wider than the part.
-Fence_layout fence_layout(const Part& part, const Push_function& push, const Fence_design& design,
+PARTFEED_API Fence_layout fence_layout(const Part& part, const Push_function& push, const Fence_design& design,
                           const Fence_drawing_options& options = Fence_drawing_options());
 
 // The layout drawn as an SVG document, with the radius and push functions
@@ -81,7 +82,7 @@ Fence_layout fence_layout(const Part& part, const Push_function& push, const Fen
 // outlines (class "part": the entry and one per fence; "part-alternative":
 // other orientations that can rest on a fence, drawn faintly), and a warning
 // when the belt is too narrow for the layout. Throws as fence_layout.
-std::string fence_design_svg(const Part& part, const Push_function& push, const Fence_design& design,
+PARTFEED_API std::string fence_design_svg(const Part& part, const Push_function& push, const Fence_design& design,
                              const Fence_drawing_options& options = Fence_drawing_options());
 
 }  // namespace partfeed

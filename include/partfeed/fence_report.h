@@ -8,20 +8,21 @@
 #include "partfeed/fence_design.h"
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
-std::string fence_design_text(const Part& part, const Push_function& push, const Fence_design& design,
+PARTFEED_API std::string fence_design_text(const Part& part, const Push_function& push, const Fence_design& design,
                               const std::optional<Fence_noise_result>& noise = std::nullopt, double noise_sigma_degrees = 0);
 
 // {"part": NAME, "status": "designed" | "no_design", "fences": [...],
 //  "final": {...}, "verified": true, ...} on one line.
-std::string fence_design_json(const Part& part, const Push_function& push, const Fence_design& design,
+PARTFEED_API std::string fence_design_json(const Part& part, const Push_function& push, const Fence_design& design,
                               const std::optional<Fence_noise_result>& noise = std::nullopt, double noise_sigma_degrees = 0);
 
 // A check of given fences (fences_at + verify_fence_design), as a table or
 // one line of JSON: {"part": NAME, "status": "orients" | "fails", ...}.
-std::string fence_check_text(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification);
-std::string fence_check_json(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification);
+PARTFEED_API std::string fence_check_text(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification);
+PARTFEED_API std::string fence_check_json(const Part& part, const std::vector<Fence>& fences, const Fence_verification& verification);
 
 }  // namespace partfeed

@@ -28,6 +28,7 @@
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
 #include "partfeed/safe_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -48,9 +49,9 @@ struct Trap_options {
 
 // Throws Invalid_option naming the option for out-of-range values, and for
 // an orientation past the part's last stable orientation.
-void validate(const Trap_options& options, const Push_function& push);
+PARTFEED_API void validate(const Trap_options& options, const Push_function& push);
 
-struct Guillotine_trap {
+struct PARTFEED_API Guillotine_trap {
   double phi_degrees = 90;  // angle of the cut's lines to the travel direction, in (0, 180)
   double width = 0;         // perpendicular distance between the lines
   // With the other held: the cut still feeds for phi in [phi_min, phi_max]
@@ -119,7 +120,7 @@ struct Trap_design {
 // the search short). Leads below 1e-6 of the part's
 // diameter count as ties. The reported range of phi is proved to feed
 // throughout, with the same bounds.
-Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,
+PARTFEED_API Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,
                                    const Trap_options& options = {});
 
 // The independent check of a trap T(phi, width) for a part: for every stable
@@ -127,10 +128,10 @@ Trap_design design_guillotine_trap(const Part& part, const Push_function& push, 
 // track frame) and the sweep's bounds on its safe width (its `safe_width` is
 // the sweep's lower bound). Precondition: 0 < phi_degrees < 180, width >= 0
 // (else std::invalid_argument).
-struct Trap_check {
+struct PARTFEED_API Trap_check {
   std::vector<Trap_orientation> orientations;
   bool feeds(int preferred) const;  // preferred passes, every other falls (support-segment rule)
 };
-Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width);
+PARTFEED_API Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width);
 
 }  // namespace partfeed

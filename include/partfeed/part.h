@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "partfeed/rational.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -16,7 +17,7 @@ struct Part_limits {
   std::size_t max_coordinate_bits = 4096;  // numerator plus denominator bits
 };
 
-class Part {
+class PARTFEED_API Part {
  public:
   // Builds a part from its outline, in either orientation, and its center of
   // mass (default: the exact area centroid). Repeated consecutive vertices and

@@ -10,6 +10,7 @@
 
 #include "partfeed/part.h"
 #include "partfeed/rational.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -29,38 +30,38 @@ struct Part_description {
 // exponent beyond +-100000, or when the value (a fraction: p and q as written)
 // needs more than `max_bits` numerator plus denominator bits; both are decided
 // from the digit counts before any large number is built.
-Rational parse_rational(const std::string& text, std::size_t max_bits = Part_limits().max_coordinate_bits);
+PARTFEED_API Rational parse_rational(const std::string& text, std::size_t max_bits = Part_limits().max_coordinate_bits);
 
 // Parse JSON part text. `source` names the file in messages and gives the
 // default name (its stem). Errors name the JSON path, e.g. "vertices[3][1]".
 // Unknown top-level keys are not errors but warnings. Throws Parse_error, or
 // Limit_exceeded (checked while reading, so an oversized file is refused
 // before it is stored).
-Part_description parse_part_json(const std::string& text, const std::string& source,
+PARTFEED_API Part_description parse_part_json(const std::string& text, const std::string& source,
                                  const Part_limits& limits = Part_limits());
 
 // Parse WKT "POLYGON((x y, x y, ...))" text (outer ring only: holes are
 // refused; a closing repeat of the first vertex is dropped). The name is the
 // stem of `source`. Errors give the character offset. Throws Parse_error or
 // Limit_exceeded.
-Part_description parse_part_wkt(const std::string& text, const std::string& source,
+PARTFEED_API Part_description parse_part_wkt(const std::string& text, const std::string& source,
                                 const Part_limits& limits = Part_limits());
 
 // Parse part text in either format: WKT when its first non-blank text is
 // "POLYGON" (any case), JSON otherwise. `source` names it in messages.
-Part_description parse_part_text(const std::string& text, const std::string& source,
+PARTFEED_API Part_description parse_part_text(const std::string& text, const std::string& source,
                                  const Part_limits& limits = Part_limits());
 
 // Reads a file: WKT when its first non-blank text is "POLYGON" (any case),
 // JSON otherwise. Throws Parse_error for missing, unreadable or malformed
 // files and directories, Limit_exceeded beyond `limits`.
-Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
+PARTFEED_API Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
 
 // read_part_description, then the Part (throws Invalid_part for bad geometry,
 // its message prefixed with the path). When `warnings` is given, the file's
 // warnings (such as unknown keys) are appended to it, each prefixed with the
 // path.
-Part load_part(const std::string& path, const Part_limits& limits = Part_limits(),
+PARTFEED_API Part load_part(const std::string& path, const Part_limits& limits = Part_limits(),
                std::vector<std::string>* warnings = nullptr);
 
 }  // namespace partfeed

@@ -11,6 +11,7 @@
 #include "partfeed/direction.h"
 #include "partfeed/part.h"
 #include "partfeed/rational.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -36,7 +37,7 @@ struct Stable_orientation {
 // about 7e-4 degrees.
 constexpr double default_symmetry_tolerance_degrees = 0.01;
 
-class Push_function {
+class PARTFEED_API Push_function {
  public:
   explicit Push_function(const Part& part, double symmetry_tolerance_degrees = default_symmetry_tolerance_degrees);
 

@@ -22,6 +22,7 @@
 
 #include "partfeed/direction.h"
 #include "partfeed/part.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -75,7 +76,7 @@ struct Safe_piece {
   std::optional<Direction> exact_begin;
 };
 
-class Safe_function {
+class PARTFEED_API Safe_function {
  public:
   // Builds the star hull and its support cones: O(n log n) for parts whose
   // rays from C cross the boundary a bounded number of times.

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <vector>
+#include "partfeed/export.h"
 
 namespace partfeed {
 
@@ -36,7 +37,7 @@ struct Svg_text_style {
 };
 
 // A path of straight segments and circular arcs, built in model coordinates.
-class Svg_path {
+class PARTFEED_API Svg_path {
  public:
   Svg_path& move_to(Svg_point p);
   Svg_path& line_to(Svg_point p);
@@ -60,7 +61,7 @@ class Svg_path {
   bool has_current_ = false;
 };
 
-class Svg_writer {
+class PARTFEED_API Svg_writer {
  public:
   // Numbers are printed with as many decimals as `resolution` (drawing units)
   // needs, and no more. Precondition: resolution > 0.

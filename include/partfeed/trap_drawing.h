@@ -26,12 +26,13 @@
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
 #include "partfeed/safe_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
 // Throws Invalid_option when the design has no trap (status no_trap).
 // Precondition: `push`, `safe` and `design` were made from `part`.
-std::string trap_design_svg(const Part& part, const Push_function& push, const Safe_function& safe,
+PARTFEED_API std::string trap_design_svg(const Part& part, const Push_function& push, const Safe_function& safe,
                             const Trap_design& design);
 
 }  // namespace partfeed

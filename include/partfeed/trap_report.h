@@ -8,11 +8,12 @@
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
+#include "partfeed/export.h"
 
 namespace partfeed {
 
 // "parallel_stable_edges", "no_separating_shift", "single_orientation" ("none" for none).
-const char* no_trap_reason_name(No_trap_reason reason);
+PARTFEED_API const char* no_trap_reason_name(No_trap_reason reason);
 
 // Every stable orientation (index, contact normal, alpha on the track,
 // probability, safe width at the design's phi, passes or falls; a mark and a
@@ -22,7 +23,7 @@ const char* no_trap_reason_name(No_trap_reason reason);
 // `options` only words the header (how the orientation was chosen, which cut
 // angles were allowed). When no allowed phi separates the preferred
 // orientation, the safe widths shown are those at the best phi found.
-std::string trap_design_text(const Part& part, const Push_function& push, const Trap_design& design,
+PARTFEED_API std::string trap_design_text(const Part& part, const Push_function& push, const Trap_design& design,
                              const Trap_options& options = {});
 
 // {"part": NAME, "status": "designed" | "no_trap", "preferred": p,
@@ -33,7 +34,7 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
 //  "verified": bool, "physical_disagreements": [...], ...} on one line.
 // no_trap adds "reason", "message" and, by reason, "parallel_to" or
 // "best_phi_deg" and "best_shortfall".
-std::string trap_design_json(const Part& part, const Push_function& push, const Trap_design& design,
+PARTFEED_API std::string trap_design_json(const Part& part, const Push_function& push, const Trap_design& design,
                              const Trap_options& options = {});
 
 }  // namespace partfeed

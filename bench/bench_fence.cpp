@@ -91,6 +91,8 @@ using partfeed::Rational;
 using partfeed::Rational_point;
 
 constexpr double pi = 3.14159265358979323846;
+// The growth table's fixed depth limit (the library's default grows with N).
+constexpr std::size_t standard_max_fences = 64;
 
 volatile std::size_t sink = 0;
 
@@ -435,7 +437,7 @@ struct Growth_row {
   std::size_t stable = 0;
   int symmetry_order = 1;
   double analysis_seconds = 0;
-  Design_run standard;             // default options (max_fences = 64)
+  Design_run standard;             // a fixed depth limit, max_fences = 64
   std::optional<Design_run> deep;  // max_fences = 1000, where the default hit its depth limit
 };
 
@@ -485,6 +487,10 @@ Suite_result run_suite(std::size_t count, int repetitions) {
 std::vector<Growth_row> run_growth(const std::vector<std::size_t>& sizes, int repetitions, bool deep_column) {
   std::vector<Growth_row> rows;
   bool standard_stopped = false, deep_stopped = false;
+  // The library's default limit grows with the part; the table keeps the
+  // two fixed limits it has always shown, so that its rows compare.
+  partfeed::Fence_options standard_options;
+  standard_options.max_fences = standard_max_fences;
   partfeed::Fence_options deep_options;
   deep_options.max_fences = 1000;
   for (std::size_t n : sizes) {
@@ -495,7 +501,7 @@ std::vector<Growth_row> run_growth(const std::vector<std::size_t>& sizes, int re
     row.symmetry_order = analysed.push->symmetry_order();
     row.analysis_seconds = analysed.analysis_seconds;
     if (!standard_stopped) {
-      row.standard = timed_design(*analysed.push, partfeed::Fence_options(), repetitions);
+      row.standard = timed_design(*analysed.push, standard_options, repetitions);
       standard_stopped = row.standard.outcome == Outcome::timeout;
     }
     if (deep_column && row.standard.outcome == Outcome::depth_limit) {
@@ -608,7 +614,7 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
   // 3 and 4.
   out << "Near-regular polygons (vertex k at angle (k + j_k) · 360°/N, j_k uniform in ±" << fixed(growth_jitter, 2)
       << ", on a circle of radius 10^9, integer coordinates, center of mass at the center): every edge is stable. "
-         "A row with max_fences 1000 follows each size whose default design stopped at the depth limit; the "
+         "A row with max_fences 1000 follows each size whose design with max_fences 64 stopped at that depth limit; the "
          "statistics are `design.statistics` (a `Limit_exceeded` carries none).\n\n";
   out << "| N requested | stable edges | analysis | max_fences | design | fences | searches | states expanded | "
          "deepest layer | exact decisions | µs / state |\n";
@@ -630,7 +636,7 @@ void print_report(const Example_result& example, const Suite_result& suite, cons
   };
   for (const auto& row : growth) {
     const Design_run& s = row.standard;
-    print_run(row, s, partfeed::Fence_options().max_fences);
+    print_run(row, s, standard_max_fences);
     if (row.deep) print_run(row, *row.deep, 1000);
     const double n = static_cast<double>(row.stable);
     if (s.outcome == Outcome::designed) {

@@ -7,6 +7,7 @@
 // sanitizer report, a hang (-timeout), or a returned design that its own
 // verifier rejects is a finding. See fuzz/README.md.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -43,7 +44,9 @@ void design(const std::string& text) {
   if (result.status != partfeed::Fence_design::Status::designed) return;
 
   if (!result.verification.passed) finding("design_fences returned a design whose verification failed: " + result.verification.message);
-  if (result.fences.size() > options.max_fences) finding("design_fences returned more than max_fences fences");
+  // max_fences 0: the library's automatic limit, max(64, 2N + 2).
+  if (result.fences.size() > std::max<std::size_t>(64, 2 * push.size() + 2))
+    finding("design_fences returned more fences than its depth limit");
   const partfeed::Fence_verification check = partfeed::verify_fence_design(push, result.fences, options);
   if (!check.passed) finding("verify_fence_design rejects a design that design_fences returned: " + check.message);
 }

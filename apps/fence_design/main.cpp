@@ -69,8 +69,7 @@ int main(int argc, char** argv) {
     app.add_option("--min-tolerance", options.min_tolerance_degrees,
                    "Shortest design whose every tolerance and tail margin exceeds this many degrees")
         ->check(CLI::Range(0.0, 180.0));
-    auto* max_fences_option =
-        app.add_option("--max-fences", options.max_fences,
+    app.add_option("--max-fences", options.max_fences,
                        "Search depth limit (default: 2N + 2 for a part with N stable orientations, at least 64)")
             ->check(CLI::Range(1, 100000));
     auto* noise_option = app.add_option("--noise-deg", noise_sigma, "Monte Carlo: normal fence-angle error, degrees (with --trials)")
@@ -140,13 +139,8 @@ int main(int argc, char** argv) {
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];
       job.push.emplace(job.part, symmetry_tolerance);
-      // A part with N stable orientations may need about N fences (a
-      // near-regular N-gon needs exactly N), so the default limit grows with N.
-      Fence_options part_options = options;
-      if (max_fences_option->count() == 0)
-        part_options.max_fences = std::max<std::size_t>(options.max_fences, 2 * job.push->size() + 2);
-      job.design = design_fences(*job.push, part_options);
-      if (trials > 0) job.noise = simulate_fence_noise(*job.push, job.design, part_options, noise_sigma, trials, seed);
+      job.design = design_fences(*job.push, options);
+      if (trials > 0) job.noise = simulate_fence_noise(*job.push, job.design, options, noise_sigma, trials, seed);
     });
 
     // Written before the result is printed, so that a failed write leaves

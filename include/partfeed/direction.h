@@ -19,11 +19,17 @@ class PARTFEED_API Direction {
   Direction(const Rational& x, const Rational& y);
 
   // An exact direction within `max_error_degrees` of `degrees` (a rational
-  // number of degrees, read exactly). Multiples of 90 degrees are exact.
-  // Precondition: max_error_degrees >= 1e-12.
+  // number of degrees, any value, read exactly and reduced mod 360).
+  // Multiples of 90 degrees are exact. Throws std::invalid_argument unless
+  // max_error_degrees >= 1e-12 (NaN included).
   static Direction from_degrees(const Rational& degrees, double max_error_degrees = 1e-12);
-  // Same, from a double (for values that are not user input, such as plots).
+  // Same, from a double, taken at its exact binary value (for values that are
+  // not user input, such as plots). Throws std::invalid_argument also for a
+  // non-finite `degrees`.
   static Direction from_degrees(double degrees, double max_error_degrees = 1e-12);
+
+  // Copies share one reference-counted exact vector; moves and destruction
+  // never throw.
 
   Direction(const Direction&);
   Direction(Direction&&) noexcept;
@@ -31,14 +37,18 @@ class PARTFEED_API Direction {
   Direction& operator=(Direction&&) noexcept;
   ~Direction();
 
-  // The primitive integer vector along this direction (coprime coordinates).
+  // The primitive integer vector along this direction (coprime coordinates),
+  // the same for every vector of the same angle.
   Rational x() const;
   Rational y() const;
 
-  // Angle in [0, 360) degrees, and in [0, 2 pi) radians.
+  // Angle in [0, 360) degrees, and in [0, 2 pi) radians, rounded to double
+  // (for reports and plots; decisions use the exact operators below).
   double degrees() const;
   double radians() const;
 
+  // Exact angle arithmetic (complex multiplication); none of it throws but
+  // std::bad_alloc.
   Direction operator+(const Direction& other) const;  // angle sum
   Direction operator-(const Direction& other) const;  // angle difference
   Direction operator-() const;                        // the negated angle

@@ -27,7 +27,8 @@ namespace partfeed {
 
 struct Fence_drawing_options {
   // Belt width in part units. 0: about 3 part diameters, widened when the
-  // design needs more room. Otherwise it must exceed the part's diameter.
+  // design needs more room. Otherwise it must be finite and exceed
+  // Part::diameter().
   double belt_width = 0;
 };
 
@@ -42,14 +43,14 @@ struct Fence_placement {
   Belt_point mount;             // where the fence meets its wall
   Belt_point tail_start;        // end of the straight section
   Belt_point tail_center;       // the tail is an arc about this point
-  double tail_radius = 0;
+  double tail_radius = 0;       // one part diameter, or a third of the belt if less
   Belt_point tail_end;          // where the tail is parallel to the belt
   // The part leaving the tail, resting on the first of the fence's resting
   // orientations: centre of mass, and the rotation from the part frame to
   // the belt frame (its contact normal then points at the fence's wall).
   int resting_orientation = 0;  // 1-based
   Belt_point part_position;
-  double part_rotation_degrees = 0;
+  double part_rotation_degrees = 0;  // counter-clockwise, not reduced to [0, 360)
   // The straight section crosses the incoming path of the centre of mass
   // (from the entry or the previous tail), and by a quarter diameter or
   // more; the tail leaves every resting orientation room to pass the far
@@ -62,7 +63,9 @@ struct Fence_placement {
 struct Fence_layout {
   double belt_width = 0;
   bool belt_width_given = false;     // from the options, else the default
-  double narrowest_fitting_belt = 0; // narrowest belt on which the layout fits (search step: 1/20 diameter)
+  // Narrowest belt on which the layout fits (search step: 1/20 diameter, up
+  // to 100 diameters; 0 when none fits).
+  double narrowest_fitting_belt = 0;
   bool fits = true;                  // every fence catches the part and leaves it room
   Belt_point entry;                  // centre of mass of an entering part (any orientation)
   double belt_begin_y = 0;           // the stretch of belt drawn
@@ -70,9 +73,12 @@ struct Fence_layout {
   std::vector<Fence_placement> fences;
 };
 
-// Where the fences of `design` go on the belt. Throws Invalid_option when the
-// design has no fences on walls (no_design, or a push plan) or when
-// options.belt_width is negative, not finite, or not wider than the part.
+// Where the fences of `design` go on the belt (belt frame above, part units).
+// Precondition: `push` was built from `part` and `design` from `push`. Throws
+// Invalid_option when the design has no fences on walls (no_design, or a push
+// plan) or when options.belt_width is negative, not finite, or (when not 0)
+// not wider than the part. A belt too narrow for the layout is not an error:
+// fits is false.
 PARTFEED_API Fence_layout fence_layout(const Part& part, const Push_function& push, const Fence_design& design,
                           const Fence_drawing_options& options = Fence_drawing_options());
 

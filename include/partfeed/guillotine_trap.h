@@ -47,17 +47,19 @@ struct Trap_options {
   double min_trap_angle_degrees = default_min_trap_angle_degrees;
 };
 
-// Throws Invalid_option naming the option for out-of-range values, and for
-// an orientation past the part's last stable orientation.
+// Throws Invalid_option naming the option for out-of-range values (a
+// negative orientation, a min_trap_angle_degrees outside [0, 90) or not
+// finite), and for an orientation past the part's last stable orientation.
 PARTFEED_API void validate(const Trap_options& options, const Push_function& push);
 
 struct PARTFEED_API Guillotine_trap {
   double phi_degrees = 90;  // angle of the cut's lines to the travel direction, in (0, 180)
-  double width = 0;         // perpendicular distance between the lines
+  double width = 0;         // perpendicular distance between the lines, input units
   // With the other held: the cut still feeds for phi in [phi_min, phi_max]
   // (within the allowed angles) and for widths in (width_min, width_max].
   double phi_min_degrees = 90, phi_max_degrees = 90;
   double width_min = 0, width_max = 0;
+  // Numeric, from the fields above; they throw nothing.
   double phi_tolerance_degrees() const;  // distance from phi to the nearer end of its range
   double width_tolerance() const;        // distance from width to the nearer end of its range
   double opening_length() const;         // the cut measured along the track: width / sin(phi)
@@ -68,7 +70,9 @@ struct Trap_orientation {
   double contact_normal_degrees = 0; // part frame
   double alpha_degrees = 0;          // rotation from the part frame to the track, [0, 360)
   double probability = 0;            // how often parts arrive in this orientation
-  double safe_width = 0;             // F_safe(alpha + 90 - phi) at the design's phi
+  // F_safe(alpha + 90 - phi) at the design's phi (no_separating_shift: at the
+  // best phi found; the other no_trap reasons: not evaluated, 0).
+  double safe_width = 0;
   bool passes = false;               // crosses the cut, under the seed's support-segment rule
   // Under the physical rule (C inside the convex hull of the part over the
   // track), from the brute-force sweep: true when this orientation would be
@@ -91,13 +95,16 @@ struct Trap_design {
   Trap_status status = Trap_status::no_trap;
   int preferred = 0;                       // the orientation fed (or asked for)
   std::vector<Trap_orientation> orientations;
-  Guillotine_trap trap;                    // designed: the trap; no_trap: the best phi found, width 0
+  // designed: the trap. no_trap: width 0, phi the best found
+  // (no_separating_shift) or 90 (no search made).
+  Guillotine_trap trap;
   No_trap_reason reason = No_trap_reason::none;
   std::string message;                     // no_trap: why, in a sentence
   int parallel_to = 0;                     // parallel_stable_edges: the other orientation
   // no_separating_shift: at the best phi, the preferred orientation's safe
-  // width minus the largest other one, capped at 0 (leads below 1e-6 of the
-  // part's diameter count as ties): how far short it falls.
+  // width minus the largest other one, capped at 0 so never positive (leads
+  // below 1e-6 of the part's diameter count as ties); input units. Its
+  // negation is how far short it falls, as the message says.
   double best_shortfall = 0;
   bool verified = false;                   // the brute-force sweep confirmed the design
   // Orientations that the seed's rule rejects but the physical rule carries
@@ -105,11 +112,15 @@ struct Trap_design {
   std::vector<int> physical_disagreements;
 };
 
-// Designs the trap. Precondition: `safe` and `push` were built from `part`.
-// Throws Invalid_option for bad options (see validate), Limit_exceeded for a
-// part more than 10^6 times as long as it is wide (its safe widths are beyond
-// double precision), and std::logic_error if the independent check rejects
-// every candidate design (a bug in one of the two models).
+// Designs the trap, or returns a no_trap result saying why (never an
+// exception for "no trap"). With options.orientation 0 it tries the stable
+// orientations from the most probable down and returns the first fed, else
+// the most probable one's no_trap result. Precondition: `safe` and `push` were
+// built from `part`. Throws Invalid_option for bad options (see validate),
+// Limit_exceeded for a part more than 10^6 times as long as it is wide (its
+// safe widths are beyond double precision; checked only once a search is
+// needed), and std::logic_error if the independent check rejects every
+// candidate design (a bug in one of the two models).
 //
 // Completeness: the search proves, from F_safe's Lipschitz bound and its
 // table, that no cut angle it did not examine closely can lead by more than
@@ -126,11 +137,16 @@ PARTFEED_API Trap_design design_guillotine_trap(const Part& part, const Push_fun
 // The independent check of a trap T(phi, width) for a part: for every stable
 // orientation, whether it passes under both rules (brute-force sweep in the
 // track frame) and the sweep's bounds on its safe width (its `safe_width` is
-// the sweep's lower bound). Precondition: 0 < phi_degrees < 180, width >= 0
-// (else std::invalid_argument).
+// the sweep's lower bound, at alpha + 90 - phi). `passes` is the sweep's
+// verdict under the seed's rule, not F_safe's; width 0 is no cut, and every
+// orientation passes. Precondition: `push` was built from `part`. Throws
+// std::invalid_argument unless 0 < phi_degrees < 180 and width is finite and
+// >= 0.
 struct PARTFEED_API Trap_check {
   std::vector<Trap_orientation> orientations;
-  bool feeds(int preferred) const;  // preferred passes, every other falls (support-segment rule)
+  // Preferred (1-based) passes, every other falls (support-segment rule);
+  // false for an index that is not a stable orientation.
+  bool feeds(int preferred) const;
 };
 PARTFEED_API Trap_check check_guillotine_trap(const Part& part, const Push_function& push, double phi_degrees, double width);
 

@@ -1,7 +1,10 @@
 #pragma once
 // Part files: JSON and WKT POLYGON (both described in docs/FORMATS.md).
 // Coordinates are read from their text exactly; nothing passes through binary
-// floating point. The part readers' messages start with the file name.
+// floating point. The part readers' messages start with the file name (the
+// `source` or path given). A UTF-8 byte-order mark, UTF-16 or text that is
+// empty or blank is a Parse_error. The readers check the syntax and the
+// limits, not the geometry: Part's constructor does that.
 
 #include <cstddef>
 #include <optional>
@@ -17,10 +20,10 @@ namespace partfeed {
 // What a part file says, before the geometry is checked.
 struct Part_description {
   std::string name;       // "name" key, else the file's stem
-  std::string units;      // "units" key, else "mm"
-  std::vector<Rational_point> vertices;
-  std::optional<Rational_point> center_of_mass;
-  std::vector<std::string> warnings;  // e.g. unknown top-level keys
+  std::string units;      // "units" key, else "mm" (WKT: always "mm"); Part does not keep it
+  std::vector<Rational_point> vertices;           // as written, input coordinates, canonical
+  std::optional<Rational_point> center_of_mass;   // "center_of_mass" key (WKT: none)
+  std::vector<std::string> warnings;  // e.g. unknown top-level keys; each starts with the source name
 };
 
 // An exact rational from text: an integer ("-12"), a decimal with optional
@@ -34,33 +37,41 @@ PARTFEED_API Rational parse_rational(const std::string& text, std::size_t max_bi
 
 // Parse JSON part text. `source` names the file in messages and gives the
 // default name (its stem). Errors name the JSON path, e.g. "vertices[3][1]".
-// Unknown top-level keys are not errors but warnings. Throws Parse_error, or
-// Limit_exceeded (checked while reading, so an oversized file is refused
+// Unknown top-level keys are not errors but warnings. Throws Parse_error
+// (invalid JSON, a missing "vertices", a wrong type, a duplicate key, a bad
+// number), or Limit_exceeded for more than limits.max_vertices vertices, a
+// coordinate beyond limits.max_coordinate_bits, or nesting deeper than 256
+// levels (checked while reading, so an oversized vertex list is refused
 // before it is stored).
 PARTFEED_API Part_description parse_part_json(const std::string& text, const std::string& source,
                                  const Part_limits& limits = Part_limits());
 
 // Parse WKT "POLYGON((x y, x y, ...))" text (outer ring only: holes are
-// refused; a closing repeat of the first vertex is dropped). The name is the
-// stem of `source`. Errors give the character offset. Throws Parse_error or
-// Limit_exceeded.
+// refused; a closing repeat of the first vertex is dropped). Decimals only:
+// fractions such as 3/8 are refused, as not WKT. The name is the stem of
+// `source`. Errors give the 1-based character position. Throws Parse_error,
+// or Limit_exceeded for more than limits.max_vertices vertices or a
+// coordinate beyond limits.max_coordinate_bits.
 PARTFEED_API Part_description parse_part_wkt(const std::string& text, const std::string& source,
                                 const Part_limits& limits = Part_limits());
 
 // Parse part text in either format: WKT when its first non-blank text is
-// "POLYGON" (any case), JSON otherwise. `source` names it in messages.
+// "POLYGON" (any case), JSON otherwise. `source` names it in messages. Throws
+// as the parser it chooses.
 PARTFEED_API Part_description parse_part_text(const std::string& text, const std::string& source,
                                  const Part_limits& limits = Part_limits());
 
-// Reads a file: WKT when its first non-blank text is "POLYGON" (any case),
-// JSON otherwise. Throws Parse_error for missing, unreadable or malformed
-// files and directories, Limit_exceeded beyond `limits`.
+// Reads a file whole (there is no file-size limit), then parse_part_text
+// with `path` as the source. Throws Parse_error for missing, unreadable or
+// malformed files and directories, Limit_exceeded beyond `limits`.
 PARTFEED_API Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
 
-// read_part_description, then the Part (throws Invalid_part for bad geometry,
-// its message prefixed with the path). When `warnings` is given, the file's
-// warnings (such as unknown keys) are appended to it, each prefixed with the
-// path.
+// read_part_description, then the Part with the file's name, center of mass
+// and `limits`. Throws Parse_error and Limit_exceeded as
+// read_part_description does, and Invalid_part for bad geometry; every
+// message starts with the path. When `warnings` is given, the file's warnings
+// (such as unknown keys) are appended to it, each prefixed with the path,
+// before the geometry is checked.
 PARTFEED_API Part load_part(const std::string& path, const Part_limits& limits = Part_limits(),
                std::vector<std::string>* warnings = nullptr);
 

@@ -20,11 +20,11 @@ struct Stable_orientation {
   Direction contact_normal;    // outward normal of the hull edge the part rests on
   Rational_point edge_begin;   // that hull edge, counter-clockwise, input coordinates
   Rational_point edge_end;
-  Arc basin;                   // [unstable maximum before, unstable maximum after)
+  Arc basin;                   // [unstable maximum before, unstable maximum after); the whole circle for a single one
   double probability = 0;      // basin width / 360 degrees
-  double radius = 0;           // distance from the center of mass to the edge's line
-  double margin_ccw_degrees = 0;  // basin end minus contact normal
-  double margin_cw_degrees = 0;   // contact normal minus basin begin
+  double radius = 0;           // distance from the center of mass to the edge's line, input units
+  double margin_ccw_degrees = 0;  // basin end minus contact normal, degrees
+  double margin_cw_degrees = 0;   // contact normal minus basin begin, degrees
 
   Stable_orientation() : basin(Arc::full_circle()) {}
 };
@@ -39,18 +39,26 @@ constexpr double default_symmetry_tolerance_degrees = 0.01;
 
 class PARTFEED_API Push_function {
  public:
+  // Copies what it needs from `part` (which may then go). Throws
+  // std::invalid_argument unless 0 <= symmetry_tolerance_degrees < 1 (NaN
+  // included); std::logic_error only on an internal inconsistency.
   explicit Push_function(const Part& part, double symmetry_tolerance_degrees = default_symmetry_tolerance_degrees);
 
+  // Part::center_of_mass(), input coordinates.
   const Rational_point& center_of_mass() const { return center_of_mass_; }
   // Strictly convex hull, counter-clockwise, input coordinates.
   const std::vector<Rational_point>& hull() const { return hull_; }
+  // Never empty; element i has index i + 1.
   const std::vector<Stable_orientation>& stable_orientations() const { return stable_; }
   std::size_t size() const { return stable_.size(); }
   // Unstable orientations (local maxima of the radius function): the direction
   // from the center of mass to a hull vertex; maximum(i) begins basin i.
+  // Precondition: i < size() (unchecked).
   const Direction& maximum(std::size_t i) const { return stable_[i].basin.begin(); }
 
-  // 0-based index of the stable orientation whose basin contains theta.
+  // 0-based index of the stable orientation whose basin contains theta (a
+  // contact normal, part frame); a maximum belongs to the basin it begins.
+  // Exact; these queries throw nothing but std::bad_alloc.
   std::size_t basin_index(const Direction& theta) const;
   // F(theta): the contact normal of the stable orientation reached.
   const Direction& operator()(const Direction& theta) const { return stable_[basin_index(theta)].contact_normal; }
@@ -67,7 +75,8 @@ class PARTFEED_API Push_function {
   bool symmetry_is_exact() const { return symmetry_is_exact_; }
   double symmetry_tolerance_degrees() const { return symmetry_tolerance_degrees_; }
 
-  // r(theta), numeric, for plots and brute-force checks.
+  // r(theta) in input units, theta in radians (part frame), in doubles, for
+  // plots and brute-force checks.
   double radius(double theta_radians) const;
 
  private:

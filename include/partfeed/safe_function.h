@@ -47,7 +47,8 @@ struct Support_cone_edges {
 struct Safe_bound {
   Safe_bound_kind kind = Safe_bound_kind::fall_forward;
   // fall_forward / fall_backward: 0-based index into Part::hull() (which
-  // starts from the lowest point); the rearmost or frontmost hull vertex.
+  // starts from the lowest point) of the frontmost (fall_forward) or
+  // rearmost (fall_backward) hull vertex, along the track at that alpha.
   std::size_t hull_vertex = 0;
   // topple: the cone; topple_between: the cone reaching behind C (both edges -1 when the bound is set just
   // behind C, by the segments that reach behind C at all)
@@ -56,7 +57,7 @@ struct Safe_bound {
 };
 
 struct Safe_value {
-  double width = 0;
+  double width = 0;  // F_safe, input units, >= 0
   Safe_bound bound;
 };
 
@@ -67,7 +68,7 @@ struct Safe_value {
 // sample step can be missed by the walk (never by `at`, which evaluates
 // directly).
 struct Safe_piece {
-  double begin_degrees = 0;
+  double begin_degrees = 0;  // alpha, within [0, 180]
   double end_degrees = 0;
   Safe_bound bound;
   // Where the piece begins exactly, when that is a rational direction: the
@@ -79,11 +80,14 @@ struct Safe_piece {
 class PARTFEED_API Safe_function {
  public:
   // Builds the star hull and its support cones: O(n log n) for parts whose
-  // rays from C cross the boundary a bounded number of times.
+  // rays from C cross the boundary a bounded number of times. Copies what it
+  // needs from `part`. Throws nothing but std::bad_alloc for any valid Part
+  // (std::logic_error only on an internal inconsistency).
   explicit Safe_function(const Part& part);
 
-  // F_safe at alpha (degrees, any finite value) and what bounds it:
-  // O(n log n). Throws std::invalid_argument for a non-finite alpha.
+  // F_safe at alpha (degrees, any finite value, taken mod 360) and what
+  // bounds it: O(n log n). Throws std::invalid_argument for a non-finite alpha;
+  // operator() likewise.
   Safe_value at(double alpha_degrees) const;
   double operator()(double alpha_degrees) const { return at(alpha_degrees).width; }
 
@@ -99,12 +103,15 @@ class PARTFEED_API Safe_function {
   // Number of star-hull pieces and support cones (for reports and benchmarks).
   std::size_t star_hull_size() const;
   std::size_t support_cone_count() const;
-  // The star hull's boundary, counter-clockwise, part frame (C at the origin).
+  // The star hull's boundary, counter-clockwise, part frame (C at the origin),
+  // input units, in doubles (for drawings).
   std::vector<std::array<double, 2>> star_hull_outline() const;
 
   // A sentence naming the feature, e.g. "falls forward: hull vertex 3
   // (1000, 0) is the part's front" (hull vertices as in Part::hull(), edges
-  // by their input vertices, e.g. "edge 4-5").
+  // by their input vertices, e.g. "edge 4-5"; coordinates are input ones).
+  // Precondition: `bound` came from this Safe_function (its indices are not
+  // checked).
   std::string describe(const Safe_bound& bound) const;
 
   struct Impl;

@@ -30,8 +30,9 @@
 
 namespace partfeed {
 
-// Throws Invalid_option when the design has no trap (status no_trap).
-// Precondition: `push`, `safe` and `design` were made from `part`.
+// The whole SVG document. Throws Invalid_option when the design has no trap
+// (status no_trap). Precondition: `push`, `safe` and `design` were made from
+// `part` (`push` is not read at present).
 PARTFEED_API std::string trap_design_svg(const Part& part, const Push_function& push, const Safe_function& safe,
                             const Trap_design& design);
 

@@ -61,7 +61,6 @@ void Fence_options::validate() const {
     throw Invalid_option("the minimum tolerance must lie in [0, 180) degrees");
   if (final_edge && *final_edge < 1) throw Invalid_option("the final edge is a 1-based stable orientation index");
   if (!(optimisation_precision_degrees > 0)) throw Invalid_option("the optimisation precision must be positive");
-  if (max_fences < 1) throw Invalid_option("the fence limit must be at least 1");
 }
 
 namespace {
@@ -133,7 +132,8 @@ fence_detail::Search_problem search_problem(const Design_context& context, int s
     for (std::size_t j = 0; j < n; ++j) problem.final_basins.push_back(j);
   }
   problem.period_basins = n / static_cast<std::size_t>(symmetry_order);
-  problem.max_fences = context.options.max_fences;
+  problem.max_fences = context.options.max_fences != 0 ? context.options.max_fences
+                                                       : std::max<std::size_t>(64, 2 * n + 2);
   problem.max_states = context.options.max_states;
   return problem;
 }

@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <vector>
+
 #include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
 #include "partfeed/part.h"
@@ -195,4 +198,29 @@ TEST_CASE("a design as long as the depth limit is not lost to the bottleneck opt
   const Fence_design design = design_fences(push, options);
   CHECK(design.status == Fence_design::Status::designed);
   CHECK(design.verification.passed);
+}
+
+TEST_CASE("the default depth limit grows with the part's number of stable orientations", "[fence]") {
+  // A near-regular 70-gon (integer vertices on a circle, angles jittered by
+  // up to a fifth of a sector, C at the centre): every edge is stable, and
+  // a design needs about one fence per edge, more than a fixed limit of 64.
+  const std::size_t n = 70;
+  const double radius = 1e9;
+  std::vector<Rational_point> outline;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = (static_cast<double>(k) + 0.2 * std::sin(1.7 * static_cast<double>(k))) * 2 * M_PI / n;
+    outline.push_back({Rational(static_cast<long>(std::lround(radius * std::cos(angle)))),
+                       Rational(static_cast<long>(std::lround(radius * std::sin(angle))))});
+  }
+  const Push_function push(Part(outline, Rational_point{0, 0}));
+  REQUIRE(push.size() == n);
+  const Fence_design design = design_fences(push);
+  REQUIRE(design.status == Fence_design::Status::designed);
+  CHECK(design.verification.passed);
+  CHECK(design.fences.size() > 64);
+  CHECK(design.fences.size() <= 2 * n + 2);
+
+  Fence_options fixed_limit;
+  fixed_limit.max_fences = 64;
+  CHECK_THROWS_AS(design_fences(push, fixed_limit), Limit_exceeded);
 }

@@ -129,8 +129,7 @@ PARTFEED_API Fence_design design_fences(const Push_function& push, const Fence_o
 // the tail lag and the minimum tolerance. It does not check
 // options.final_edge. A failed check is a result (passed false, message),
 // never an exception; an empty `fences`, or a Fence::wall that does not
-// match its psi, fails. Precondition: options pass validate() (not called
-// here). Throws nothing but std::bad_alloc.
+// match its psi, fails. Throws Invalid_option as options.validate() does.
 PARTFEED_API Fence_verification verify_fence_design(const Push_function& push, const std::vector<Fence>& fences,
                                        const Fence_options& options = Fence_options());
 

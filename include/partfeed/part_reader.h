@@ -70,8 +70,8 @@ PARTFEED_API Part_description read_part_description(const std::string& path, con
 // and `limits`. Throws Parse_error and Limit_exceeded as
 // read_part_description does, and Invalid_part for bad geometry; every
 // message starts with the path. When `warnings` is given, the file's warnings
-// (such as unknown keys) are appended to it, each prefixed with the path,
-// before the geometry is checked.
+// (such as unknown keys) are appended to it, each starting with the path (as the
+// readers word them), before the geometry is checked.
 PARTFEED_API Part load_part(const std::string& path, const Part_limits& limits = Part_limits(),
                std::vector<std::string>* warnings = nullptr);
 

@@ -84,6 +84,8 @@ std::vector<Fence> fences_at(const std::vector<Direction>& push_directions, bool
 
 Fence_verification verify_fence_design(const Push_function& push, const std::vector<Fence>& fences,
                                        const Fence_options& options) {
+  // The limits below are compared in exact arithmetic: a NaN must not reach it.
+  options.validate();
   Fence_verification result;
   const std::size_t n = push.size();
   auto fail = [&](const std::string& message) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/number_format.h"
+#include "io/table_row.h"
 
 namespace partfeed {
 
@@ -60,17 +61,14 @@ std::string analysis_text(const Part& part, const Push_function& push) {
   if (push.hull().size() <= 12)
     for (const auto& v : push.hull()) out << "  (" << v.x.get_str() << ", " << v.y.get_str() << ")\n";
   out << "\nstable orientations (contact normals in the part frame, degrees counter-clockwise from +x):\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %5s  %12s  %25s  %11s  %9s  %s\n", "index", "normal", "basin", "probability",
+  out << table_row("  %5s  %12s  %25s  %11s  %9s  %s\n", "index", "normal", "basin", "probability",
                 "radius", "exact normal");
-  out << line;
   for (const auto& s : push.stable_orientations()) {
     const std::string basin =
         "[" + decimal(s.basin.begin().degrees(), 3) + ", " + decimal(s.basin.end().degrees(), 3) + ")";
-    std::snprintf(line, sizeof line, "  %5d  %12s  %25s  %11s  %9s  %s\n", s.index,
+    out << table_row("  %5d  %12s  %25s  %11s  %9s  %s\n", s.index,
                   decimal(s.contact_normal.degrees(), 4).c_str(), basin.c_str(), decimal(s.probability, 6).c_str(),
                   decimal(s.radius, 4).c_str(), s.contact_normal.exact_string().c_str());
-    out << line;
   }
   out << "\nsymmetry order " << push.symmetry_order();
   if (push.symmetry_order() > 1)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/number_format.h"
+#include "io/table_row.h"
 
 namespace partfeed {
 
@@ -81,25 +82,20 @@ std::string fence_design_text(const Part& part, const Push_function& push, const
   const bool push_plan = !design.fences.empty() && design.fences.front().wall == Wall::none;
   const char* unit = push_plan ? (design.fences.size() == 1 ? " push" : " pushes") : (design.fences.size() == 1 ? " fence" : " fences");
   out << (push_plan ? "push plan: " : "fence design: ") << design.fences.size() << unit << ", the fewest possible\n\n";
-  char line[256];
   if (push_plan) {
-    std::snprintf(line, sizeof line, "  %5s  %14s  %12s  %s\n", "push", "direction", "tolerance", "resting orientations");
-    out << line;
+    out << table_row("  %5s  %14s  %12s  %s\n", "push", "direction", "tolerance", "resting orientations");
     for (const Fence& f : design.fences) {
-      std::snprintf(line, sizeof line, "  %5d  %14s  %12s  %s\n", f.index, decimal(f.push_direction_degrees, 3).c_str(),
+      out << table_row("  %5d  %14s  %12s  %s\n", f.index, decimal(f.push_direction_degrees, 3).c_str(),
                     ("+-" + decimal(f.tolerance_degrees, 3)).c_str(), orientation_list(f.resting_orientations).c_str());
-      out << line;
     }
   } else {
-    std::snprintf(line, sizeof line, "  %5s  %5s  %13s  %14s  %11s  %11s  %s\n", "fence", "wall", "fence angle f",
+    out << table_row("  %5s  %5s  %13s  %14s  %11s  %11s  %s\n", "fence", "wall", "fence angle f",
                   "push direction", "tolerance", "tail margin", "resting orientations");
-    out << line;
     for (const Fence& f : design.fences) {
-      std::snprintf(line, sizeof line, "  %5d  %5s  %13s  %14s  %11s  %11s  %s\n", f.index, wall_name(f.wall),
+      out << table_row("  %5d  %5s  %13s  %14s  %11s  %11s  %s\n", f.index, wall_name(f.wall),
                     decimal(f.fence_angle_degrees, 3).c_str(), decimal(f.push_direction_degrees, 3).c_str(),
                     ("+-" + decimal(f.tolerance_degrees, 3)).c_str(), decimal(f.tail_margin_degrees, 3).c_str(),
                     orientation_list(f.resting_orientations).c_str());
-      out << line;
     }
   }
   out << "\nparts leave resting on orientation " << design.final_orientation << " (contact normal "

@@ -62,7 +62,7 @@ Part_description read_part_description(const std::string& path, const Part_limit
 Part load_part(const std::string& path, const Part_limits& limits, std::vector<std::string>* warnings) {
   Part_description description = read_part_description(path, limits);
   if (warnings)
-    for (const auto& w : description.warnings) warnings->push_back(path + ": " + w);
+    for (const auto& w : description.warnings) warnings->push_back(w);
   // Part's messages name vertices but not the file they came from.
   try {
     return Part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/number_format.h"
+#include "io/table_row.h"
 
 namespace partfeed {
 
@@ -155,11 +156,9 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
   }
   out << "cut angles allowed: " << allowed_angles(options) << "\n\n";
 
-  char line[256];
   const char* width_header = designed ? "safe width" : design.reason == No_trap_reason::no_separating_shift ? "at best phi" : "safe width";
-  std::snprintf(line, sizeof line, "  %5s  %14s  %14s  %11s  %11s  %s\n", "index", "contact normal", "alpha on track",
+  out << table_row("  %5s  %14s  %14s  %11s  %11s  %s\n", "index", "contact normal", "alpha on track",
                 "probability", width_header, "at the trap");
-  out << line;
   bool footnote = false;
   for (std::size_t j = 0; j < design.orientations.size(); ++j) {
     const Trap_orientation& o = design.orientations[j];
@@ -174,11 +173,10 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
     } else if (o.index == design.preferred) {
       verdict = "- (preferred)";
     }
-    std::snprintf(line, sizeof line, "  %5d  %14s  %14s  %11s  %11s  %s\n", o.index,
+    out << table_row("  %5d  %14s  %14s  %11s  %11s  %s\n", o.index,
                   decimal(o.contact_normal_degrees, 3).c_str(), decimal(o.alpha_degrees, 3).c_str(),
                   decimal(o.probability, 4).c_str(), widths[j] ? decimal(*widths[j], digits).c_str() : "-",
                   verdict.c_str());
-    out << line;
   }
   out << "  (angles in degrees: contact normal in the part frame, alpha the rotation onto the track)\n";
   if (footnote)

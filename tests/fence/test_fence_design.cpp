@@ -8,6 +8,7 @@
 
 #include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
+#include "partfeed/fence_report.h"
 #include "partfeed/part.h"
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
@@ -212,13 +213,17 @@ TEST_CASE("the default depth limit grows with the part's number of stable orient
     outline.push_back({Rational(static_cast<long>(std::lround(radius * std::cos(angle)))),
                        Rational(static_cast<long>(std::lround(radius * std::sin(angle))))});
   }
-  const Push_function push(Part(outline, Rational_point{0, 0}));
+  const Part part(outline, Rational_point{0, 0});
+  const Push_function push(part);
   REQUIRE(push.size() == n);
   const Fence_design design = design_fences(push);
   REQUIRE(design.status == Fence_design::Status::designed);
   CHECK(design.verification.passed);
   CHECK(design.fences.size() > 64);
   CHECK(design.fences.size() <= 2 * n + 2);
+  // The first fence's row lists all 70 orientations resting on it, longer
+  // than the fixed 256-byte row buffer the table once had.
+  CHECK_THAT(fence_design_text(part, push, design), Catch::Matchers::Contains("68, 69, 70\n"));
 
   Fence_options fixed_limit;
   fixed_limit.max_fences = 64;

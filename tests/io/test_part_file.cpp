@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -42,6 +43,14 @@ TEST_CASE("a JSON part without a name is named after its file", "[io][file]") {
   CHECK(part.vertices[1].x == Rational(1, 10));
   REQUIRE(part.warnings.size() == 1);
   CHECK(part.warnings[0] == data("unnamed_triangle.json") + ": unknown key \"revision\" ignored");
+}
+
+TEST_CASE("load_part passes the file's warnings on as the reader words them", "[io][file]") {
+  std::vector<std::string> warnings;
+  partfeed::load_part(data("unnamed_triangle.json"), partfeed::Part_limits(), &warnings);
+  REQUIRE(warnings.size() == 1);
+  // The path once: the reader already starts its warnings with it.
+  CHECK(warnings[0] == data("unnamed_triangle.json") + ": unknown key \"revision\" ignored");
 }
 
 TEST_CASE("WKT is recognised by its first word", "[io][file]") {

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(partfeed VERSION 0.1.0 DESCRIPTION "Designs fences and guillotine traps that orient parts" LANGUAGES CXX)
+project(partfeed VERSION 0.1.0 DESCRIPTION "Designs fences and guillotine traps that orient parts" LANGUAGES C CXX)
 
 include(CTest)
 
@@ -50,6 +50,8 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/partfeed_module.cmake)
+# Where the tests install a copy of the build, to use it as a plugin would.
+set(PARTFEED_TEST_INSTALL_PREFIX ${PROJECT_BINARY_DIR}/consumer/prefix)
 
 add_library(partfeed_warnings INTERFACE)
 target_compile_options(partfeed_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -95,7 +97,7 @@ if(PARTFEED_INSTALL)
   file(RELATIVE_PATH PARTFEED_PC_PREFIX_FROM_PCFILEDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
   string(REGEX REPLACE "/$" "" PARTFEED_PC_PREFIX_FROM_PCFILEDIR "${PARTFEED_PC_PREFIX_FROM_PCFILEDIR}")
   # Dependents before what they depend on, for linkers that read once.
-  set(PARTFEED_PC_LIBS "-lpartfeed_io -lpartfeed_fence -lpartfeed_trap -lpartfeed_core")
+  set(PARTFEED_PC_LIBS "-lpartfeed_c_api -lpartfeed_io -lpartfeed_fence -lpartfeed_trap -lpartfeed_core")
   configure_file(cmake/partfeed.pc.in ${CMAKE_CURRENT_BINARY_DIR}/partfeed.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/partfeed.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

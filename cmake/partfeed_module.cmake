@@ -56,8 +56,12 @@ function(partfeed_add_module name)
   add_library(partfeed::${name} ALIAS ${shared})
   add_library(partfeed::${name}_static ALIAS ${static})
   set_target_properties(${static} PROPERTIES EXPORT_NAME ${name}_static OUTPUT_NAME partfeed_${name})
+  # INSTALL_RPATH: an installed module finds the modules it needs beside
+  # it, so a host can load it by path (ctypes, dlopen) without
+  # LD_LIBRARY_PATH.
   set_target_properties(${shared} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME partfeed_${name}
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")
   foreach(library ${static} ${shared})
     target_include_directories(${library} PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

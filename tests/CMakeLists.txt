@@ -25,12 +25,13 @@ add_subdirectory(trap)
 if(PARTFEED_BUILD_APPS)
   add_subdirectory(cli)
 endif()
+add_subdirectory(c_api)
 
 # The installed package, used as a plugin would use it (tests/consumer/):
 # install this build into a scratch prefix, check what was installed, then
 # configure, build and run a separate project against it.
 if(PARTFEED_INSTALL)
-  set(consumer_prefix ${CMAKE_BINARY_DIR}/consumer/prefix)
+  set(consumer_prefix ${PARTFEED_TEST_INSTALL_PREFIX})
   set(consumer_build ${CMAKE_BINARY_DIR}/consumer/build)
   set(consumer_flags)
   if(PARTFEED_SANITIZE)
@@ -60,4 +61,6 @@ if(PARTFEED_INSTALL)
   add_test(NAME consumer.example_cpp COMMAND ${consumer_build}/example_cpp ${PARTFEED_DATA_DIR}/parts/seed000_example.json)
   set_tests_properties(consumer.example_cpp PROPERTIES FIXTURES_REQUIRED consumer_built
                        PASS_REGULAR_EXPRESSION "trap feeds orientation [0-9]+.*verified: yes")
+  add_test(NAME consumer.example_c COMMAND ${consumer_build}/example_c ${PARTFEED_DATA_DIR}/parts/seed000_example.json)
+  set_tests_properties(consumer.example_c PROPERTIES FIXTURES_REQUIRED consumer_built)
 endif()

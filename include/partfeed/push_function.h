@@ -40,7 +40,7 @@ constexpr double default_symmetry_tolerance_degrees = 0.01;
 class PARTFEED_API Push_function {
  public:
   // Copies what it needs from `part` (which may then go). Throws
-  // std::invalid_argument unless 0 <= symmetry_tolerance_degrees < 1 (NaN
+  // Invalid_option unless 0 <= symmetry_tolerance_degrees < 1 (NaN
   // included); std::logic_error only on an internal inconsistency.
   explicit Push_function(const Part& part, double symmetry_tolerance_degrees = default_symmetry_tolerance_degrees);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "partfeed/errors.h"
+
 #include "core/exact_kernel.h"
 
 namespace partfeed {
@@ -86,7 +88,7 @@ Push_function::Push_function(const Part& part, double symmetry_tolerance_degrees
 
 void Push_function::find_symmetry(double tolerance_degrees) {
   if (!(tolerance_degrees >= 0) || tolerance_degrees >= 1)
-    throw std::invalid_argument("the symmetry tolerance must lie in [0, 1) degrees");
+    throw Invalid_option("the symmetry tolerance must lie in [0, 1) degrees");
   symmetry_tolerance_degrees_ = tolerance_degrees;
   const std::size_t n = stable_.size();
   for (std::size_t k = n; k >= 2; --k) {

@@ -5,7 +5,7 @@
 # static libraries, and through pkg-config; and it builds the examples in
 # examples/ that docs/API.md shows.
 cmake_minimum_required(VERSION 3.20)
-project(partfeed_consumer LANGUAGES CXX)
+project(partfeed_consumer LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +28,11 @@ target_link_libraries(consumer_pkg_config PRIVATE PkgConfig::PARTFEED_PC)
 add_executable(example_cpp ${PARTFEED_EXAMPLES_DIR}/cpp/design_part.cpp)
 target_link_libraries(example_cpp PRIVATE partfeed::fence partfeed::trap partfeed::io)
 
-foreach(program consumer_shared consumer_static consumer_pkg_config example_cpp)
+# The C example: a C program, linked against the C interface alone.
+add_executable(example_c ${PARTFEED_EXAMPLES_DIR}/c/design_part.c)
+set_target_properties(example_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(example_c PRIVATE partfeed::c_api)
+
+foreach(program consumer_shared consumer_static consumer_pkg_config example_cpp example_c)
   target_compile_options(${program} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endforeach()

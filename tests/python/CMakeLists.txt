@@ -44,3 +44,19 @@ add_test(NAME python.example_design_part
     -DEXPECTED=seed000_example_fences.svg$<SEMICOLON>seed000_example_trap.svg
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
 set_tests_properties(python.example_design_part PROPERTIES ENVIRONMENT "${python_test_environment}" TIMEOUT 600)
+
+# The installed package (the install that tests/CMakeLists.txt makes for the
+# consumer project), imported from the prefix alone.
+if(PARTFEED_INSTALL)
+  if(IS_ABSOLUTE "${python_install_dir}")
+    message(STATUS "partfeed: the installed Python package is not tested (its directory is outside the prefix)")
+  else()
+    add_test(NAME python.installed_package
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_check.py
+              ${PARTFEED_TEST_INSTALL_PREFIX} ${PROJECT_SOURCE_DIR}/data/parts/seed000_example.json)
+    set_tests_properties(python.installed_package PROPERTIES
+      FIXTURES_REQUIRED partfeed_installed
+      ENVIRONMENT "PYTHONPATH=${PARTFEED_TEST_INSTALL_PREFIX}/${python_install_dir};PYTHONDONTWRITEBYTECODE=1"
+      PASS_REGULAR_EXPRESSION "designed and verified")
+  endif()
+endif()

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
 
 #include "common/analyze.h"
 #include "common/atomic_file.h"
@@ -15,6 +16,7 @@
 #include "common/load.h"
 #include "common/part_options.h"
 #include "common/parallel.h"
+#include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/push_function.h"
 #include "partfeed/safe_function.h"
@@ -113,6 +115,10 @@ int main(int argc, char** argv) {
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];
       job.push.emplace(job.part, symmetry_tolerance);
+      // Worded for the command line, and naming the part (there may be several).
+      if (static_cast<std::size_t>(options.orientation) > job.push->size())
+        throw Invalid_option("--orientation " + std::to_string(options.orientation) + ": the stable orientations of " +
+                             job.part.name() + " are numbered 1 to " + std::to_string(job.push->size()));
       validate(options, *job.push);
     });
     run_in_parallel(jobs.size(), [&](std::size_t i) {

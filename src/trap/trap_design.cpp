@@ -506,7 +506,7 @@ double Guillotine_trap::opening_length() const { return width / std::sin(phi_deg
 
 void validate(const Trap_options& options, const Push_function& push) {
   if (options.orientation < 0 || static_cast<std::size_t>(options.orientation) > push.size())
-    throw Invalid_option("--orientation " + std::to_string(options.orientation) +
+    throw Invalid_option("orientation " + std::to_string(options.orientation) +
                          ": the part's stable orientations are numbered 1 to " + std::to_string(push.size()));
   if (!std::isfinite(options.min_trap_angle_degrees) || options.min_trap_angle_degrees < 0 ||
       options.min_trap_angle_degrees >= 90)

@@ -9,8 +9,7 @@ namespace partfeed::python {
 
 namespace {
 
-// Push_function refuses a bad tolerance with std::invalid_argument, which is
-// not one of the library's boundary errors; in Python it is an option.
+// Push_function refuses a bad tolerance too, but without naming the keyword.
 double checked_symmetry_tolerance(double degrees) {
   if (!(degrees >= 0 && degrees < 1))
     throw Invalid_option("symmetry_tolerance_degrees must lie in [0, 1) degrees, not " + std::to_string(degrees));
@@ -22,8 +21,8 @@ double checked_symmetry_tolerance(double degrees) {
 std::shared_ptr<Part_state> part_from_description(Part_description description, const std::string& source,
                                                   double symmetry_tolerance_degrees) {
   checked_symmetry_tolerance(symmetry_tolerance_degrees);
-  std::vector<std::string> warnings;
-  for (const auto& w : description.warnings) warnings.push_back(source + ": " + w);
+  // The reader's warnings already start with the source name.
+  std::vector<std::string> warnings = std::move(description.warnings);
   try {
     Part part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name));
     return std::make_shared<Part_state>(std::move(part), std::move(description.units), std::move(warnings),

@@ -23,10 +23,11 @@ struct Part_state {
   std::string units;
   std::vector<std::string> warnings;  // e.g. unknown keys in the file, each prefixed with its source
   Push_function push;
-  // Designs may run with the GIL released. CGAL's lazy exact numbers inside
-  // the push function's directions refine themselves on first exact use, so
-  // threads that read one push function at once are serialised here; designs
-  // of different parts still run in parallel.
+  // Designs run with the GIL released; designs of one part take turns here,
+  // designs of different parts run in parallel. A conservative choice: the
+  // C++ objects may be shared (CGAL guards the refinement of its lazy exact
+  // numbers with call_once, and the C interface's tests design one part
+  // from several threads), but one part rarely needs two designs at once.
   std::mutex mutex;
 
   Part_state(Part part, std::string units, std::vector<std::string> warnings, double symmetry_tolerance_degrees);

@@ -4,7 +4,7 @@ draws them: fences on a conveyor belt (DIR/NAME_fences.svg) and a guillotine
 trap on a vibratory-bowl track (DIR/NAME_trap.svg). A device that cannot be
 designed for the part is reported, and not drawn.
 
-    PYTHONPATH=build/python python3 examples/python/design_part.py data/parts/seed000_example.json --out drawings
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/design_part.py data/parts/seed000_example.json --out drawings
 
 Exit status: 0 when both devices were designed, 1 when one or both do not
 exist for the part, 2 for a bad part file or option.
@@ -49,18 +49,21 @@ def main(argv=None):
         return 2
 
     out = Path(arguments.out)
+    # The part's name comes from its file: keep only its last component, so
+    # that a name such as "../x" cannot write outside the output folder.
+    stem = Path(part.name).name or "part"
     out.mkdir(parents=True, exist_ok=True)
     analysis = part.analysis()
     print(f"part {part.name}: {len(part.vertices)} vertices, "
           f"{len(analysis.stable_orientations)} stable orientations, symmetry order {analysis.symmetry_order}")
     print(summarise_fences(fences))
     if fences.status == "designed":
-        print(f"  drawn in {fences.write_svg(out / f'{part.name}_fences.svg')}")
+        print(f"  drawn in {fences.write_svg(out / f'{stem}_fences.svg')}")
     else:
         print("  no fence drawing: there is no design to draw")
     print(summarise_trap(trap, part.units))
     if trap.status == "designed":
-        print(f"  drawn in {trap.write_svg(out / f'{part.name}_trap.svg')}")
+        print(f"  drawn in {trap.write_svg(out / f'{stem}_trap.svg')}")
     else:
         print("  no trap drawing: there is no trap to draw")
     return 0 if fences.status == "designed" and trap.status == "designed" else 1

@@ -152,9 +152,8 @@ struct Fence_noise_result {
 // `options`, which should be those of the design): each trial draws a uniform
 // initial orientation and perturbs every fence angle by a normal error of
 // `sigma_degrees` (>= 0). A no_design result gives zero trials. Deterministic
-// for a given seed and standard library. Throws std::invalid_argument for a
-// non-finite sigma_degrees (when trials > 0); precondition as for
-// verify_fence_design.
+// for a given seed and standard library. Throws Invalid_option unless
+// 0 <= sigma_degrees <= 360; precondition as for verify_fence_design.
 PARTFEED_API Fence_noise_result simulate_fence_noise(const Push_function& push, const Fence_design& design, const Fence_options& options,
                                         double sigma_degrees, std::size_t trials, std::uint64_t seed = 1);
 

@@ -91,6 +91,6 @@ def design_fences(part, *, max_fences=None, final_edge=None, min_fence_angle_deg
         fence_friction=fence_friction, final_edge=final_edge, unconstrained=unconstrained,
         tail_lag_degrees=tail_lag_degrees, min_tolerance_degrees=min_tolerance_degrees,
         optimisation_precision_degrees=optimisation_precision_degrees, max_fences=max_fences,
-        max_states=whole_number(max_states, "max_states", 1), noise_sigma_degrees=noise_sigma_degrees,
-        noise_trials=noise_trials, noise_seed=whole_number(noise_seed, "noise_seed", 0))
+        max_states=whole_number(max_states, "max_states", 1, 2**64 - 1), noise_sigma_degrees=noise_sigma_degrees,
+        noise_trials=noise_trials, noise_seed=whole_number(noise_seed, "noise_seed", 0, 2**64 - 1))
     return FenceDesign(core)

@@ -62,9 +62,9 @@ def design_guillotine_trap(part, *, orientation=None, gap_only=False, min_trap_a
 
     With the same options, ``to_json()`` is what ``guillotine_trap PART
     --format json`` prints. Raises ``InvalidOption`` for out-of-range values
-    (the library's message names the option as the tool does, e.g.
-    "--orientation 7: ..."), ``LimitExceeded`` for a part more than 10^6
-    times as long as it is wide, ``TypeError`` for an unknown keyword. The
+    (the library's message names the option, e.g. "orientation 7: ..."),
+    ``LimitExceeded`` for a part more than 10^6 times as long as it is wide,
+    ``TypeError`` for an unknown keyword. The
     GIL is released while the design runs.
     """
     if not isinstance(part, Part):

@@ -116,8 +116,8 @@ partfeed_status partfeed_part_from_text(const char* text, const char* source_nam
     const std::string source = source_name ? source_name : "part";
     const Part_options options = read_part_options(options_json);
     Part_description description = parse_part_text(text, source, Part_limits());
-    std::vector<std::string> warnings;
-    for (const auto& w : description.warnings) warnings.push_back(source + ": " + w);
+    // The reader's warnings already start with the source name.
+    std::vector<std::string> warnings = std::move(description.warnings);
     // As load_part does for a file: Part's messages name vertices, not where
     // they came from.
     try {

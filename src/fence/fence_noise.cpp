@@ -5,12 +5,17 @@
 #include <random>
 
 #include "fence/belt_model.h"
+#include "partfeed/errors.h"
 #include "partfeed/fence_design.h"
 
 namespace partfeed {
 
 Fence_noise_result simulate_fence_noise(const Push_function& push, const Fence_design& design, const Fence_options& options,
                                         double sigma_degrees, std::size_t trials, std::uint64_t seed) {
+  // A larger spread is meaningless for an angle, and a huge one overflows
+  // the perturbed angles to infinity.
+  if (!(sigma_degrees >= 0 && sigma_degrees <= 360))
+    throw Invalid_option("the fence-angle noise must lie in [0, 360] degrees");
   Fence_noise_result result;
   if (design.status != Fence_design::Status::designed || design.fences.empty()) return result;
   const auto belt = fence_detail::Belt_model::from_options(options);

@@ -278,8 +278,8 @@ static void test_warnings(void) {
                                        "typo.json", NULL, &part),
                PARTFEED_OK);
   CHECK_STATUS(partfeed_part_warnings_json(part, &json), PARTFEED_OK);
-  CHECK_CONTAINS(json, "typo.json: unknown key \\\"centre_of_mass\\\" ignored");
-  CHECK(json != NULL && json[0] == '[');
+  /* The whole array: the source named once. */
+  CHECK(json != NULL && strcmp(json, "[\"typo.json: unknown key \\\"centre_of_mass\\\" ignored\"]") == 0);
   partfeed_string_free(json);
   partfeed_part_free(part);
   part = load("parts/seed000_example.json");

@@ -98,6 +98,7 @@ TEST_CASE("bad options are rejected with status 2", "[cli][bad]") {
       {"--final-edge", "5"},  // the part has 4 stable orientations
       {"--trials", "0", "--noise-deg", "1"},
       {"--noise-deg", "1"},  // needs --trials
+      {"--noise-deg", "1e308", "--trials", "3"},  // beyond any angle: the perturbed angles would overflow
       {"--min-fence-angle", "60", "--max-fence-angle", "30"},
       {"--format", "xml"},
       {"--fence-friction", "abc"},

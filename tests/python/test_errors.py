@@ -109,6 +109,15 @@ def test_bad_option_values_are_invalid_options():
         partfeed.design_fences(part, max_fences=0)
     with pytest.raises(partfeed.InvalidOption, match="give both or neither"):
         partfeed.design_fences(part, noise_trials=10)
+    # Beyond the C++ option types, and beyond any angle: named, not a crash.
+    with pytest.raises(partfeed.InvalidOption, match="max_fences must be at most"):
+        partfeed.design_fences(part, max_fences=2**70)
+    with pytest.raises(partfeed.InvalidOption, match="orientation must be at most"):
+        partfeed.design_guillotine_trap(part, orientation=2**40)
+    with pytest.raises(partfeed.InvalidOption, match="noise"):
+        partfeed.design_fences(part, noise_sigma_degrees=1e308, noise_trials=3)
+    with pytest.raises(partfeed.InvalidOption, match="noise"):
+        partfeed.design_fences(part, noise_sigma_degrees=float("inf"), noise_trials=3)
     with pytest.raises(partfeed.InvalidOption, match="symmetry_tolerance_degrees"):
         partfeed.Part.from_file(part_file("square.json"), symmetry_tolerance_degrees=2)
     with pytest.raises(partfeed.InvalidOption, match="belt"):

@@ -94,7 +94,8 @@ def test_unknown_keys_are_warnings():
     text = '{"vertices": [[0, 0], [1, 0], [0, 1]], "centre_of_mass": [0, 0]}'
     with pytest.warns(partfeed.PartFileWarning, match="centre_of_mass"):
         part = partfeed.Part.from_text(text, source="typo.json")
-    assert len(part.warnings) == 1 and part.warnings[0].startswith("typo.json: ")
+    # The source named once.
+    assert part.warnings == ('typo.json: unknown key "centre_of_mass" ignored',)
 
 
 def test_part_from_file_accepts_path_objects_and_str():

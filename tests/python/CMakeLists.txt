@@ -45,6 +45,17 @@ add_test(NAME python.example_design_part
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
 set_tests_properties(python.example_design_part PROPERTIES ENVIRONMENT "${python_test_environment}" TIMEOUT 600)
 
+# docs/API.md's programs are the examples, and the outputs it shows are
+# what they print (the C++ one as built against the installed package).
+if(PARTFEED_INSTALL)
+  add_test(NAME python.api_examples_in_docs
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_api_examples.py
+            ${PROJECT_SOURCE_DIR}/docs/API.md ${PROJECT_SOURCE_DIR}
+            ${PARTFEED_TEST_CONSUMER_BUILD}/example_cpp $<TARGET_FILE:example_design_part>)
+  set_tests_properties(python.api_examples_in_docs PROPERTIES
+    FIXTURES_REQUIRED consumer_built ENVIRONMENT "${python_test_environment}")
+endif()
+
 # The installed package (the install that tests/CMakeLists.txt makes for the
 # consumer project), imported from the prefix alone.
 if(PARTFEED_INSTALL)

@@ -19,7 +19,7 @@ class FenceDesign(Report):
     ``admissible_push_direction_deg``, ``push_direction_exact``,
     ``resting_orientations``, ``tail_margin_deg``), ``final`` (None without a
     design), ``smallest_margin_deg``, ``verified``, ``verification``,
-    ``reason`` (without a design), ``stable_orientations`` (their number),
+    ``reason`` (without a design), ``stable_orientation_count``,
     ``noise`` (when simulated), ... Belt frame: parts travel toward +y, angles
     counter-clockwise from +x, fence angle f = psi - 270.
     """

@@ -60,7 +60,7 @@ std::string fence_design_json(const Part& part, const Push_function& push, const
     out["verified"] = false;
     out["reason"] = design.reason;
   }
-  out["stable_orientations"] = push.size();
+  out["stable_orientation_count"] = push.size();
   if (noise) {
     out["noise"] = {{"sigma_deg", noise_sigma_degrees},
                     {"trials", noise->trials},

@@ -40,6 +40,9 @@ TEST_CASE("seed 000's example part gets a verified 4-fence design", "[cli][fence
     CHECK(fence["tolerance_deg"].get<double>() > 10.0);
   }
   CHECK(json["final"]["symmetry_order"] == 1);
+  // A count, named as one: "stable_orientations" is the list in the analysis and trap JSON.
+  CHECK(json["stable_orientation_count"] == 4);
+  CHECK_FALSE(json.contains("stable_orientations"));
 }
 
 TEST_CASE("the text table names walls, angles, tolerances and tail margins", "[cli][fence]") {

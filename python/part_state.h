@@ -1,6 +1,7 @@
 #pragma once
 // A part as the Python module holds it: the Part, what its file said beside
-// the geometry, and its push function, shared by the designs made from it.
+// the geometry, its push function, and its safe function once a trap has
+// been designed, shared by the designs made from it.
 
 #include <memory>
 #include <mutex>
@@ -11,6 +12,7 @@
 
 #include "partfeed/part.h"
 #include "partfeed/push_function.h"
+#include "partfeed/safe_function.h"
 
 namespace partfeed::python {
 
@@ -29,6 +31,9 @@ struct Part_state {
   // numbers with call_once, and the C interface's tests design one part
   // from several threads), but one part rarely needs two designs at once.
   std::mutex mutex;
+  // Built by the first trap design (under `mutex`), so that further trap
+  // designs of the part skip its construction and its table.
+  std::optional<Safe_function> safe;
 
   Part_state(Part part, std::string units, std::vector<std::string> warnings, double symmetry_tolerance_degrees);
 };

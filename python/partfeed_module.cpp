@@ -90,9 +90,10 @@ std::shared_ptr<Trap_design_state> run_trap_design(const std::shared_ptr<Part_st
   const std::lock_guard<std::mutex> lock(part->mutex);
   // Checked before the safe function is built, as the CLI does.
   validate(options, part->push);
-  Safe_function safe(part->part);
-  Trap_design design = design_guillotine_trap(part->part, part->push, safe, options);
-  return std::make_shared<Trap_design_state>(Trap_design_state{part, options, std::move(safe), std::move(design)});
+  if (!part->safe) part->safe.emplace(part->part);
+  Trap_design design = design_guillotine_trap(part->part, part->push, *part->safe, options);
+  // The design keeps a copy of the safe function: a cheap, shared handle.
+  return std::make_shared<Trap_design_state>(Trap_design_state{part, options, *part->safe, std::move(design)});
 }
 
 void bind_part(py::module_& m) {

@@ -16,22 +16,16 @@ double checked_symmetry_tolerance(double degrees) {
   return degrees;
 }
 
-// As load_part does for a file: Part's messages name vertices, and this adds
-// where they came from.
-std::shared_ptr<Part_state> part_from_description(Part_description description, const std::string& source,
-                                                  double symmetry_tolerance_degrees) {
+// The part a file or text describes, keeping what Part does not: its units
+// and warnings (which already start with the source name).
+std::shared_ptr<Part_state> state_from_description(Part_description description, const std::string& source,
+                                                   double symmetry_tolerance_degrees) {
   checked_symmetry_tolerance(symmetry_tolerance_degrees);
-  // The reader's warnings already start with the source name.
+  std::string units = std::move(description.units);
   std::vector<std::string> warnings = std::move(description.warnings);
-  try {
-    Part part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name));
-    return std::make_shared<Part_state>(std::move(part), std::move(description.units), std::move(warnings),
-                                        symmetry_tolerance_degrees);
-  } catch (const Invalid_part& e) {
-    throw Invalid_part(source + ": " + e.what());
-  } catch (const Limit_exceeded& e) {
-    throw Limit_exceeded(source + ": " + e.what());
-  }
+  Part part = part_from_description(std::move(description), source);
+  return std::make_shared<Part_state>(std::move(part), std::move(units), std::move(warnings),
+                                      symmetry_tolerance_degrees);
 }
 
 Rational coordinate(const std::string& text, const std::string& where) {
@@ -58,12 +52,12 @@ Part_state::Part_state(Part part_, std::string units_, std::vector<std::string> 
       push(part, checked_symmetry_tolerance(symmetry_tolerance_degrees)) {}
 
 std::shared_ptr<Part_state> part_from_file(const std::string& path, double symmetry_tolerance_degrees) {
-  return part_from_description(read_part_description(path), path, symmetry_tolerance_degrees);
+  return state_from_description(read_part_description(path), path, symmetry_tolerance_degrees);
 }
 
 std::shared_ptr<Part_state> part_from_text(const std::string& text, const std::string& source,
                                            double symmetry_tolerance_degrees) {
-  return part_from_description(parse_part_text(text, source), source, symmetry_tolerance_degrees);
+  return state_from_description(parse_part_text(text, source), source, symmetry_tolerance_degrees);
 }
 
 std::shared_ptr<Part_state> part_from_outline(const std::vector<Text_point>& vertices,

@@ -56,8 +56,7 @@ struct Fence_design_state {
 struct Trap_design_state {
   std::shared_ptr<Part_state> part;
   Trap_options options;  // the JSON and text reports word their header from them
-  Safe_function safe;
-  Trap_design design;
+  Trap_design design;    // made with part->safe, which the drawing reads
 };
 
 struct Noise_request {
@@ -92,8 +91,7 @@ std::shared_ptr<Trap_design_state> run_trap_design(const std::shared_ptr<Part_st
   validate(options, part->push);
   if (!part->safe) part->safe.emplace(part->part);
   Trap_design design = design_guillotine_trap(part->part, part->push, *part->safe, options);
-  // The design keeps a copy of the safe function: a cheap, shared handle.
-  return std::make_shared<Trap_design_state>(Trap_design_state{part, options, *part->safe, std::move(design)});
+  return std::make_shared<Trap_design_state>(Trap_design_state{part, options, std::move(design)});
 }
 
 void bind_part(py::module_& m) {
@@ -207,7 +205,7 @@ void bind_trap_design(py::module_& m) {
       .def("svg", [](Trap_design_state& s) {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(s.part->mutex);
-        return trap_design_svg(s.part->part, s.part->push, s.safe, s.design);
+        return trap_design_svg(s.part->part, s.part->push, *s.part->safe, s.design);
       });
 
   m.def(

@@ -115,11 +115,12 @@ int main(int argc, char** argv) {
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];
       job.push.emplace(job.part, symmetry_tolerance);
-      // Worded for the command line, and naming the part (there may be several).
+      // The one option check that needs the part (the option parser checks
+      // the rest; design_guillotine_trap validates again), worded for the
+      // command line and naming the part, since there may be several.
       if (static_cast<std::size_t>(options.orientation) > job.push->size())
         throw Invalid_option("--orientation " + std::to_string(options.orientation) + ": the stable orientations of " +
                              job.part.name() + " are numbered 1 to " + std::to_string(job.push->size()));
-      validate(options, *job.push);
     });
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];

@@ -66,6 +66,14 @@ PARTFEED_API Part_description parse_part_text(const std::string& text, const std
 // malformed files and directories, Limit_exceeded beyond `limits`.
 PARTFEED_API Part_description read_part_description(const std::string& path, const Part_limits& limits = Part_limits());
 
+// The Part that `description` describes (its vertices, center of mass and
+// name, checked against `limits`), for text that did not come from a file:
+// Invalid_part and Limit_exceeded messages start with `source`, as the
+// readers' own messages do. The description's warnings and units are left
+// to the caller (Part keeps neither).
+PARTFEED_API Part part_from_description(Part_description description, const std::string& source,
+                                        const Part_limits& limits = Part_limits());
+
 // read_part_description, then the Part with the file's name, center of mass
 // and `limits`. Throws Parse_error and Limit_exceeded as
 // read_part_description does, and Invalid_part for bad geometry; every

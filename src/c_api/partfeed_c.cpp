@@ -118,16 +118,8 @@ partfeed_status partfeed_part_from_text(const char* text, const char* source_nam
     Part_description description = parse_part_text(text, source, Part_limits());
     // The reader's warnings already start with the source name.
     std::vector<std::string> warnings = std::move(description.warnings);
-    // As load_part does for a file: Part's messages name vertices, not where
-    // they came from.
-    try {
-      Part part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name));
-      return make_part(std::move(part), std::move(warnings), options, out);
-    } catch (const Invalid_part& e) {
-      throw Invalid_part(source + ": " + e.what());
-    } catch (const Limit_exceeded& e) {
-      throw Limit_exceeded(source + ": " + e.what());
-    }
+    Part part = part_from_description(std::move(description), source);
+    return make_part(std::move(part), std::move(warnings), options, out);
   });
 }
 

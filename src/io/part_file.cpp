@@ -59,19 +59,23 @@ Part_description read_part_description(const std::string& path, const Part_limit
   return parse_part_text(read_file(path), path, limits);
 }
 
-Part load_part(const std::string& path, const Part_limits& limits, std::vector<std::string>* warnings) {
-  Part_description description = read_part_description(path, limits);
-  if (warnings)
-    for (const auto& w : description.warnings) warnings->push_back(w);
-  // Part's messages name vertices but not the file they came from.
+Part part_from_description(Part_description description, const std::string& source, const Part_limits& limits) {
+  // Part's messages name vertices but not where they came from.
   try {
     return Part(std::move(description.vertices), std::move(description.center_of_mass), std::move(description.name),
                 limits);
   } catch (const Invalid_part& e) {
-    throw Invalid_part(path + ": " + e.what());
+    throw Invalid_part(source + ": " + e.what());
   } catch (const Limit_exceeded& e) {
-    throw Limit_exceeded(path + ": " + e.what());
+    throw Limit_exceeded(source + ": " + e.what());
   }
+}
+
+Part load_part(const std::string& path, const Part_limits& limits, std::vector<std::string>* warnings) {
+  Part_description description = read_part_description(path, limits);
+  if (warnings)
+    for (const auto& w : description.warnings) warnings->push_back(w);
+  return part_from_description(std::move(description), path, limits);
 }
 
 }  // namespace partfeed

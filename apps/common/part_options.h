@@ -25,4 +25,12 @@ struct Part_options {
 // bound to `options` (which must outlive the parse).
 void add_part_options(CLI::App& app, Part_options& options);
 
+// Whether the tool must refuse --svg FILE: it draws one design, so not with
+// --analyze or several part files, nor for `tool_refusal` (the tool's own
+// reason, or nullptr). A refusal is printed as "PROGRAM: REASON (see
+// --help)". Otherwise FILE is checked to be writable (check_writable throws
+// if not), before any design work: a bad path should not cost one.
+bool refuses_svg(const std::string& program, const std::string& svg_file, const Part_options& options,
+                 const char* tool_refusal = nullptr);
+
 }  // namespace partfeed::cli

@@ -111,18 +111,9 @@ int main(int argc, char** argv) {
       return bad_input;
     }
     const Output_format output = common.output();
-    if (!svg_file.empty()) {
-      const char* refusal = analyze                 ? "--svg draws a design, not an analysis (--analyze)"
-                            : options.unconstrained ? "--svg draws fences on a belt; a push plan (--unconstrained) has none"
-                            : files.size() != 1     ? "--svg takes one part file"
-                                                    : nullptr;
-      if (refusal) {
-        std::cerr << "fence_design: " << refusal << " (see --help)\n";
-        return bad_input;
-      }
-      // Before any design work: a bad path should not cost a search.
-      check_writable(svg_file);
-    }
+    const char* push_plan_refusal =
+        options.unconstrained ? "--svg draws fences on a belt; a push plan (--unconstrained) has none" : nullptr;
+    if (refuses_svg("fence_design", svg_file, common, push_plan_refusal)) return bad_input;
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
     if (final_edge > 0) options.final_edge = final_edge;
     options.validate();

@@ -95,17 +95,7 @@ int main(int argc, char** argv) {
       return bad_input;
     }
     const Output_format output = common.output();
-    if (!svg_file.empty()) {
-      const char* refusal = analyze               ? "--svg draws a design, not an analysis (--analyze)"
-                            : files.size() != 1   ? "--svg takes one part file"
-                                                  : nullptr;
-      if (refusal) {
-        std::cerr << "guillotine_trap: " << refusal << " (see --help)\n";
-        return bad_input;
-      }
-      // Before any design work: a bad path should not cost a design.
-      check_writable(svg_file);
-    }
+    if (refuses_svg("guillotine_trap", svg_file, common)) return bad_input;
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
     options.orientation = orientation;
 

@@ -205,7 +205,7 @@ void bind_trap_design(py::module_& m) {
       .def("svg", [](Trap_design_state& s) {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(s.part->mutex);
-        return trap_design_svg(s.part->part, s.part->push, *s.part->safe, s.design);
+        return trap_design_svg(s.part->part, *s.part->safe, s.design);
       });
 
   m.def(

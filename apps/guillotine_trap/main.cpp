@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     // neither a file nor a result that seems to go with one. No trap: no file.
     if (!svg_file.empty() && jobs.front().design.status == Trap_status::designed) {
       const Job& job = jobs.front();
-      write_file_atomically(svg_file, trap_design_svg(job.part, *job.push, *job.safe, job.design));
+      write_file_atomically(svg_file, trap_design_svg(job.part, *job.safe, job.design));
     }
 
     int status = design_found;

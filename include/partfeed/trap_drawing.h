@@ -24,16 +24,14 @@
 
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part.h"
-#include "partfeed/push_function.h"
 #include "partfeed/safe_function.h"
 #include "partfeed/export.h"
 
 namespace partfeed {
 
 // The whole SVG document. Throws Invalid_option when the design has no trap
-// (status no_trap). Precondition: `push`, `safe` and `design` were made from
-// `part` (`push` is not read at present).
-PARTFEED_API std::string trap_design_svg(const Part& part, const Push_function& push, const Safe_function& safe,
-                            const Trap_design& design);
+// (status no_trap). Precondition: `safe` and `design` were made from `part`
+// (the design carries every orientation the drawing needs).
+PARTFEED_API std::string trap_design_svg(const Part& part, const Safe_function& safe, const Trap_design& design);
 
 }  // namespace partfeed

@@ -259,7 +259,7 @@ partfeed_status partfeed_trap_design_svg(const partfeed_trap_design* design, con
     if (design->design.status != Trap_status::designed)
       throw Invalid_argument("the trap design has status no_trap: there is no trap to draw");
     const Part_model& model = *design->model;
-    *svg_out = copy_string(trap_design_svg(model.part(), model.push(), model.safe(), design->design));
+    *svg_out = copy_string(trap_design_svg(model.part(), model.safe(), design->design));
     return PARTFEED_OK;
   });
 }

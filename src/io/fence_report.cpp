@@ -10,16 +10,6 @@
 
 namespace partfeed {
 
-namespace {
-
-std::string orientation_list(const std::vector<int>& indices) {
-  std::string list;
-  for (int k : indices) list += (list.empty() ? "" : ", ") + std::to_string(k);
-  return list;
-}
-
-}  // namespace
-
 std::string fence_design_json(const Part& part, const Push_function& push, const Fence_design& design,
                               const std::optional<Fence_noise_result>& noise, double noise_sigma_degrees) {
   nlohmann::json out;

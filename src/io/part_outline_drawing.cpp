@@ -15,18 +15,12 @@ std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& poin
   return out;
 }
 
-Svg_point rotated(Svg_point p, double degrees) {
-  const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees));
-  return {p.x * c - p.y * s, p.x * s + p.y * c};
-}
-
 std::vector<Svg_point> placed(const std::vector<Svg_point>& part_frame, double rotation_degrees, Svg_point at) {
+  // Cosine and sine once for the whole outline.
+  const double c = std::cos(radians(rotation_degrees)), s = std::sin(radians(rotation_degrees));
   std::vector<Svg_point> out;
   out.reserve(part_frame.size());
-  for (const auto& p : part_frame) {
-    const Svg_point r = rotated(p, rotation_degrees);
-    out.push_back({r.x + at.x, r.y + at.y});
-  }
+  for (const auto& p : part_frame) out.push_back({p.x * c - p.y * s + at.x, p.x * s + p.y * c + at.y});
   return out;
 }
 

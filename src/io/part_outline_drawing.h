@@ -14,10 +14,8 @@ namespace io {
 // `points` relative to `center_of_mass`.
 std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& points, const Rational_point& center_of_mass);
 
-// `p` turned counter-clockwise about the origin.
-Svg_point rotated(Svg_point p, double degrees);
-
-// Part-frame points turned about the centre of mass, which then goes to `at`.
+// Part-frame points turned counter-clockwise about the centre of mass, which
+// then goes to `at`.
 std::vector<Svg_point> placed(const std::vector<Svg_point>& part_frame, double rotation_degrees, Svg_point at);
 
 // The black dot that marks a centre of mass.

@@ -6,6 +6,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace partfeed {
 
@@ -23,6 +24,13 @@ inline std::string table_row(const char* format, ...) {
   if (length > 0) std::vsnprintf(row.data(), row.size() + 1, format, second_pass);
   va_end(second_pass);
   return row;
+}
+
+// Orientation indices as the tables list them: "1, 3, 4".
+inline std::string orientation_list(const std::vector<int>& indices) {
+  std::string list;
+  for (int k : indices) list += (list.empty() ? "" : ", ") + std::to_string(k);
+  return list;
 }
 
 }  // namespace partfeed

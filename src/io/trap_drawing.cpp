@@ -151,11 +151,9 @@ void draw_safe_function(Svg_writer& svg, const Safe_function& safe, const Trap_d
 
 }  // namespace
 
-std::string trap_design_svg(const Part& part, const Push_function& push, const Safe_function& safe,
-                            const Trap_design& design) {
+std::string trap_design_svg(const Part& part, const Safe_function& safe, const Trap_design& design) {
   if (design.status != Trap_status::designed)
     throw Invalid_option("a trap drawing needs a design; this one has none (" + design.message + ")");
-  (void)push;
   const Guillotine_trap& trap = design.trap;
   const double diameter = part.diameter();
   const Drawing_scale s(diameter);
@@ -173,10 +171,8 @@ std::string trap_design_svg(const Part& part, const Push_function& push, const S
     Placed_part placed;
     placed.orientation = &o;
     double x_low = std::numeric_limits<double>::infinity(), x_high = -x_low, y_low = x_low, y_high = -x_low;
-    std::vector<Svg_point> turned;
-    for (const auto& p : part_frame) {
-      const Svg_point r = io::rotated(p, o.alpha_degrees);
-      turned.push_back(r);
+    const std::vector<Svg_point> turned = io::placed(part_frame, o.alpha_degrees, {0, 0});
+    for (const auto& r : turned) {
       x_low = std::min(x_low, r.x), x_high = std::max(x_high, r.x);
       y_low = std::min(y_low, r.y), y_high = std::max(y_high, r.y);
     }

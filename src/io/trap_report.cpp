@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/number_format.h"
+#include "io/radians.h"
 #include "io/table_row.h"
 
 namespace partfeed {
@@ -22,12 +23,6 @@ int length_digits(const Part& part, int significant) {
   const double d = part.diameter();
   const int magnitude = d > 0 && std::isfinite(d) ? static_cast<int>(std::floor(std::log10(d))) : 0;
   return std::clamp(significant - 1 - magnitude, 0, 12);
-}
-
-std::string orientation_list(const std::vector<int>& indices) {
-  std::string list;
-  for (int k : indices) list += (list.empty() ? "" : ", ") + std::to_string(k);
-  return list;
 }
 
 bool disagrees(const Trap_design& design, int index) {
@@ -210,7 +205,7 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
   } else {
     out << "not verified: the brute-force sweep does not confirm this design\n";
   }
-  if (std::sin(t.phi_degrees * 3.14159265358979323846 / 180) < 0.1)
+  if (std::sin(io::radians(t.phi_degrees)) < 0.1)
     out << "warning: the cut is within " << decimal(std::min(t.phi_degrees, 180 - t.phi_degrees), 3)
         << " degrees of the travel direction, so its opening along the track is " << decimal(t.opening_length() / part.diameter(), 1)
         << " part diameters long; --min-trap-angle keeps phi away from 0 and 180\n";

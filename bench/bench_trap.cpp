@@ -99,9 +99,13 @@ Row time_part(const bench::Outline& outline, int repetitions, bool with_design) 
   for (const auto& v : part.vertices())
     sweep_outline.vertices.push_back({Rational(v.x - part.center_of_mass().x).get_d(),
                                       Rational(v.y - part.center_of_mass().y).get_d()});
-  row.sweep = median_seconds(repetitions, [] {}, [&] {
+  const auto sweep_once = [&] {
     sink = sink + trap_check::sweep_safe_width(sweep_outline, 0.3, trap_check::Safety_rule::support_segment).lower;
-  });
+  };
+  // The first call on a thread builds the sweep's ray model and keeps it;
+  // built here, untimed, every size times the same thing: one query.
+  sweep_once();
+  row.sweep = median_seconds(repetitions, [] {}, sweep_once);
   Trap_design design;
   if (!with_design) {
     row.outcome = "design not timed";
@@ -167,7 +171,8 @@ int main(int argc, char** argv) {
   out << "- Compiler: " << bench::compiler() << "; build type " << PARTFEED_BUILD_TYPE << "\n";
   out << "- Date: " << bench::utc_date() << "\n";
   out << "- Command: `" << command << "`\n";
-  out << "- Median of 5 runs up to 10^3 vertices, 3 at 10^4, 1 at 10^5; wall-clock milliseconds.\n";
+  out << (quick ? "- One run of each (--quick)" : "- Median of 5 runs up to 10^3 vertices, 3 at 10^4, 1 at 10^5")
+      << "; wall-clock milliseconds.\n";
   if (totals.machine_was_busy())
     out << "- **Busy machine**: the timed runs took " << static_cast<int>(totals.excess_percent())
         << "% more wall-clock time than processor time; the figures are inflated.\n";
@@ -177,7 +182,7 @@ int main(int argc, char** argv) {
       << " samples over half a turn (built once, on the first design); *design* `design_guillotine_trap` with "
          "the table built (the search, then the brute-force check of every stable orientation); *whole* = build + "
          "table + design; *check* the brute-force check alone (`check_guillotine_trap`); *sweep* one brute-force "
-         "`sweep_safe_width` (support rule, default resolution). The growth exponent is the least-squares slope of "
+         "`sweep_safe_width` query (support rule, default resolution) on its ray model, built beforehand. The growth exponent is the least-squares slope of "
          "log time against log vertices.\n\n";
   out << "| outline | vertices | stable | cones | build | F_safe | table | design | whole | check | sweep | result |\n";
   out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";

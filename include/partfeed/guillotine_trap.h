@@ -126,9 +126,10 @@ struct Trap_design {
 // table, that no cut angle it did not examine closely can lead by more than
 // the best found plus 2 r h (r the hull's radius, h the table step in
 // radians: 0.9% of r), nor by more than the least lead when it finds none;
-// it examines down to 1/64 of a table step (0.004 degrees) and within
-// 4,000 evaluations per orientation (the message says when that budget cut
-// the search short). Leads below 1e-6 of the part's
+// it halves shift intervals down to 1/64 of a table step (0.004 degrees)
+// and stops halving after 4,000 evaluations per orientation (the message
+// says when that budget cut the search short; the grid scan and the
+// refinement of the best candidates are not counted). Leads below 1e-6 of the part's
 // diameter count as ties. The reported range of phi is proved to feed
 // throughout, with the same bounds.
 PARTFEED_API Trap_design design_guillotine_trap(const Part& part, const Push_function& push, const Safe_function& safe,

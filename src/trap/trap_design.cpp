@@ -29,8 +29,9 @@ constexpr double degree = pi / 180;
 // Leads below this fraction of the part's diameter are ties: below what the
 // brute-force check resolves, and of no use in a workshop.
 constexpr double lead_resolution = 1e-6;
-// Direct evaluations of F_safe the search over shifts may spend on one
-// orientation before it settles for what it has found.
+// Direct evaluations of F_safe after which the search over shifts stops
+// halving intervals for one orientation and settles for what it has found
+// (the grid scan and the refinement of the best candidates come on top).
 constexpr std::size_t max_search_evaluations = 4000;
 constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve

@@ -48,8 +48,13 @@ void design(const std::string& text) {
   if (!(trap.width > trap.width_min && trap.width <= trap.width_max)) finding("the width lies outside its range");
   if (!(trap.phi_min_degrees <= trap.phi_degrees && trap.phi_degrees <= trap.phi_max_degrees))
     finding("phi lies outside its range");
-  if (!partfeed::check_guillotine_trap(part, push, trap.phi_degrees, trap.width).feeds(result.preferred))
-    finding("check_guillotine_trap rejects a trap that design_guillotine_trap returned");
+  // `verified` already says the check confirms phi itself; the range is a
+  // claim of its own: the cut still feeds with phi turned halfway to either end.
+  for (const double end : {trap.phi_min_degrees, trap.phi_max_degrees}) {
+    const double turned = 0.5 * (trap.phi_degrees + end);
+    if (!partfeed::check_guillotine_trap(part, push, turned, trap.width).feeds(result.preferred))
+      finding("the trap does not feed at phi = " + std::to_string(turned) + ", inside its reported range");
+  }
 }
 
 }  // namespace

@@ -51,8 +51,7 @@ int main(int argc, char** argv) {
     const bool& analyze = common.analyze;
     const double& symmetry_tolerance = common.symmetry_tolerance;
     Trap_options options;
-    int orientation = 0;
-    app.add_option("--orientation", orientation,
+    app.add_option("--orientation", options.orientation,
                    "Stable orientation to feed (1-based, as --analyze numbers them); default: the most probable one "
                    "that a trap can feed")
         ->check(CLI::Validator(
@@ -97,7 +96,6 @@ int main(int argc, char** argv) {
     const Output_format output = common.output();
     if (refuses_svg("guillotine_trap", svg_file, common)) return bad_input;
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
-    options.orientation = orientation;
 
     std::vector<Job> jobs;
     for (const auto& file : files) jobs.push_back({load_part_reporting_warnings(file), std::nullopt, std::nullopt, {}});

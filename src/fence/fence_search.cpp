@@ -94,9 +94,10 @@ std::shared_ptr<const Angle_tables> make_angle_tables(const Push_function& push,
   t.m.assign(2 * n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     double s = t.stable[i].radians;
-    // Sorted by angle in [0, 2 pi): only a last value just below 2 pi can
-    // have rounded to 0.
-    if (i > 0 && s < t.s[i - 1] - M_PI) s += two_pi;
+    // Sorted by exact angle in [0, 2 pi), but a normal just below 2 pi
+    // rounds to 0: it is the one below the x axis with a value under pi.
+    // (Comparing with the previous value fails when that one is pi itself.)
+    if (s < M_PI && Direction::is_strictly_between(Direction(-1, 0), t.stable[i].exact, Direction(1, 0))) s += two_pi;
     t.s[i] = s;
     t.m[i] = s - ccw_radians(t.maximum[i], t.stable[i]);
   }

@@ -229,3 +229,26 @@ TEST_CASE("the default depth limit grows with the part's number of stable orient
   fixed_limit.max_fences = 64;
   CHECK_THROWS_AS(design_fences(push, fixed_limit), Limit_exceeded);
 }
+
+TEST_CASE("a contact normal whose angle rounds to 0 degrees comes after one at 180 degrees", "[fence]") {
+  // Found by fuzz_fence_design: a part 10^54 long has a contact normal just
+  // below 360 degrees, which rounds to 0, right after one that rounds to
+  // exactly 180. The search once took the first for a wrap of less than 180
+  // degrees, left its angle at 0, and designed fences that did not orient.
+  mpz_class long_side;
+  mpz_ui_pow_ui(long_side.get_mpz_t(), 10, 54);
+  const std::vector<Rational_point> outline{{10, 0}, {50, 9}, {-5, 9}, {-10, 0}, {-5, -6}, {0, Rational(-long_side)}};
+  const Part part(outline);
+  const Push_function push(part);
+  REQUIRE(push.size() == 3);
+  CHECK(push.stable_orientations()[1].contact_normal.radians() == M_PI);
+  CHECK(push.stable_orientations()[2].contact_normal.radians() == 0.0);
+  for (const bool unconstrained : {false, true}) {
+    Fence_options options;
+    options.unconstrained = unconstrained;
+    const Fence_design design = design_fences(push, options);
+    REQUIRE(design.status == Fence_design::Status::designed);
+    CHECK(design.verification.passed);
+    CHECK(design.verification.final_orientations.size() == 1);
+  }
+}

@@ -85,6 +85,43 @@ Reaches reaches_at(const std::vector<Support_cone>& cones, double alpha) {
   return out;
 }
 
+// A chord that another reaches farther behind C than and at least as far
+// ahead of C as never sets h: every x it reaches, the other reaches too.
+// Such chords are most of them on most parts, so they are dropped here, in
+// linear time, before the sweep's sort: in buckets of rear reach, a cone's
+// chords go when a chord of a strictly higher bucket reaches as far ahead as
+// any of them (a curve reaches farthest ahead at its low end). Bucket order
+// implies strict order of rear reach, since rounding a product is monotone.
+void drop_dominated(Reaches& reaches) {
+  auto& corners = reaches.corners;
+  auto& curves = reaches.curves;
+  const std::size_t count = corners.size() + curves.size();
+  if (count < 2) return;
+  double longest = 0;
+  for (const auto& c : corners) longest = std::max(longest, c.behind);
+  for (const auto& c : curves) longest = std::max(longest, c.high);
+  if (!(longest > 0)) return;
+  const double scale = static_cast<double>(count) / longest;
+  auto bucket = [&](double behind) { return std::min(count - 1, static_cast<std::size_t>(behind * scale)); };
+  // beyond[b]: the farthest front reach of a chord in a bucket above b.
+  std::vector<double> beyond(count, 0.0);
+  auto note = [&](double behind, double ahead) {
+    const std::size_t b = bucket(behind);
+    if (b > 0) beyond[b - 1] = std::max(beyond[b - 1], ahead);
+  };
+  for (const auto& c : corners) note(c.behind, c.ahead);
+  for (const auto& c : curves) note(c.low, c.ahead_at_low);
+  for (std::size_t b = count - 1; b-- > 0;) beyond[b] = std::max(beyond[b], beyond[b + 1]);
+  auto dominated = [&](double behind, double ahead) {
+    const double other = beyond[bucket(behind)];
+    return other > 0 && ahead <= other;
+  };
+  corners.erase(std::remove_if(corners.begin(), corners.end(), [&](const Corner& c) { return dominated(c.behind, c.ahead); }),
+                corners.end());
+  curves.erase(std::remove_if(curves.begin(), curves.end(), [&](const Curve& c) { return dominated(c.high, c.ahead_at_low); }),
+               curves.end());
+}
+
 // Keeps the smallest candidate. Candidates within rounding of the best (ties,
 // as on centrally symmetric parts, where falling forward and backward come
 // together) keep the first offered, so that the bounding feature does not
@@ -103,6 +140,7 @@ struct Best {
 
 Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
   Reaches reaches = reaches_at(cones, alpha);
+  drop_dominated(reaches);
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;
 

@@ -48,6 +48,9 @@ constexpr double range_end_precision = 1e-4;
 struct Shift_values {
   double preferred = 0;
   double strongest_other = 0;  // 0 when there is no other orientation
+  // False when the evaluation stopped early: then lead() is only an upper
+  // bound, and already no more than the level it was asked to beat.
+  bool exact = true;
   double lead() const { return preferred - strongest_other; }
 };
 
@@ -87,12 +90,18 @@ class Shift_search {
 
   // The lead at the shift against every other orientation, by branch and
   // bound: in order of their tabled safe widths, stopping once no other can
-  // reach the strongest found (the table is within half the slack).
-  Shift_values direct(double shift) const {
+  // reach the strongest found (the table is within half the slack), or once
+  // the lead is down to `stop_at` (a search that only needs to know that it
+  // is no better than that: the result is then an upper bound).
+  Shift_values direct(double shift, double stop_at = -INFINITY) const {
     Shift_values v;
     v.preferred = value(preferred_, shift);
     for (const auto& [tabled, j] : others_by_table(shift)) {
       if (tabled + 0.5 * slack_ < v.strongest_other) break;
+      if (v.lead() <= stop_at) {
+        v.exact = false;
+        break;
+      }
       v.strongest_other = std::max(v.strongest_other, value(j, shift));
     }
     return v;
@@ -364,11 +373,16 @@ Shift_scan scan_shifts(const Shift_search& search, const Allowed_shifts& allowed
   std::vector<double> interpolated;
   for (double shift : grid) interpolated.push_back(search.interpolated(shift).lead());
   double best_found = -INFINITY;
+  // A shift's lead, or, once some shift feeds, an upper bound on it when it
+  // is no better than the best found: enough for the bounds below, and such
+  // a shift is never the candidate. Most shifts are such, and each other
+  // orientation evaluated costs a sweep of the part. (Until a shift feeds,
+  // leads are exact: they give the shortfall when none does.)
   auto lead_of = [&](double shift) {
-    const double lead = search.direct(shift).lead();
-    found.push_back({shift, lead});
-    best_found = std::max(best_found, lead);
-    return lead;
+    const Shift_values v = search.direct(shift, best_found > least_lead ? best_found : -INFINITY);
+    found.push_back({shift, v.lead()});
+    if (v.exact) best_found = std::max(best_found, v.lead());
+    return v.lead();
   };
   auto worth = [&](double bound) { return bound > std::max(least_lead, best_found + slack); };
   // Most promising intervals first, so that a budget cut leaves the rest.

@@ -89,7 +89,9 @@ class PARTFEED_API Safe_function {
   // bounds it: O(n log n). Throws std::invalid_argument for a non-finite alpha;
   // operator() likewise.
   Safe_value at(double alpha_degrees) const;
-  double operator()(double alpha_degrees) const { return at(alpha_degrees).width; }
+  // F_safe alone, the same value as at(alpha).width without naming the
+  // bound (which costs a pass over the convex hull).
+  double operator()(double alpha_degrees) const;
 
   // F_safe at k * sample_step_degrees() for k = 0 .. sample_count - 1, over
   // one period [0, 180) (computed once, on first use, by any thread).

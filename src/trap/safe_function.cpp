@@ -58,8 +58,10 @@ struct Safe_function::Impl {
     return {edge_id(cones[cone].ahead.edge), edge_id(cones[cone].behind.edge)};
   }
 
+  static double radians(double alpha_degrees) { return std::remainder(alpha_degrees, 360.0) * degree; }
+
   Safe_value evaluate(double alpha_degrees) const {
-    const double alpha = std::remainder(alpha_degrees, 360.0) * degree;
+    const double alpha = radians(alpha_degrees);
     const trap_detail::Safe_width w = trap_detail::safe_width(cones, alpha);
     Safe_value value;
     value.width = w.width;
@@ -85,9 +87,11 @@ struct Safe_function::Impl {
     return value;
   }
 
+  double width(double alpha_degrees) const { return trap_detail::safe_width(cones, radians(alpha_degrees)).width; }
+
   void build_samples() {
     samples.resize(sample_count);
-    for (std::size_t k = 0; k < sample_count; ++k) samples[k] = evaluate(k * sample_step_degrees()).width;
+    for (std::size_t k = 0; k < sample_count; ++k) samples[k] = width(k * sample_step_degrees());
   }
 
   // The exact orientation between two bounds in [low, high], when the part
@@ -170,8 +174,13 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
 }
 
 Safe_value Safe_function::at(double alpha_degrees) const {
-  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function::at: the orientation is not finite");
+  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function: the orientation is not finite");
   return impl_->evaluate(alpha_degrees);
+}
+
+double Safe_function::operator()(double alpha_degrees) const {
+  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function: the orientation is not finite");
+  return impl_->width(alpha_degrees);
 }
 
 const std::vector<double>& Safe_function::samples() const {

@@ -121,19 +121,26 @@ class Shift_search {
 
   // The shift in [low, high] with the largest direct lead by golden-section
   // search (the lead is continuous but not unimodal: the best shift of the
-  // neighbourhood).
+  // neighbourhood). Each new point only has to beat the one it is compared
+  // with, so it stops at that one's lead and then loses outright (-inf):
+  // the point kept inside is always one whose lead is exact, and a loser
+  // only becomes an end of the bracket, whose value is not used again.
   double refine(double low, double high) const {
     const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+    auto challenger = [&](double shift, double rival) {
+      const Shift_values v = direct(shift, rival);
+      return v.exact ? v.lead() : -INFINITY;
+    };
     double a = low, b = high;
     double c = b - ratio * (b - a), d = a + ratio * (b - a);
-    double fc = direct(c).lead(), fd = direct(d).lead();
+    double fc = direct(c).lead(), fd = challenger(d, fc);
     for (int i = 0; i < golden_iterations; ++i) {
       if (fc > fd) {
         b = d, d = c, fd = fc;
-        c = b - ratio * (b - a), fc = direct(c).lead();
+        c = b - ratio * (b - a), fc = challenger(c, fd);
       } else {
         a = c, c = d, fc = fd;
-        d = a + ratio * (b - a), fd = direct(d).lead();
+        d = a + ratio * (b - a), fd = challenger(d, fc);
       }
     }
     return fc > fd ? c : d;

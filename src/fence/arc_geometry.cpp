@@ -1,6 +1,7 @@
 #include "fence/arc_geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -53,10 +54,17 @@ Direction middle_of(const Open_arc& arc) {
   // Too narrow for the rounded guess: any positive combination of the two end
   // vectors lies strictly inside an arc narrower than 180 degrees.
   if (width >= 180.0) throw std::logic_error("middle_of: a wide arc whose middle was not inside it");
-  const double low_length = std::hypot(arc.low.x().get_d(), arc.low.y().get_d());
-  const double high_length = std::hypot(arc.high.x().get_d(), arc.high.y().get_d());
-  const Rational wl(high_length), wh(low_length);  // equalise the lengths
-  return Direction(arc.low.x() * wl + arc.high.x() * wh, arc.low.y() * wl + arc.high.y() * wh);
+  // Each end scaled exactly to a largest coordinate of 1 first: the exact
+  // coordinates of a direction built by turning can exceed a double's range.
+  auto scaled = [](const Direction& d) {
+    const Rational x = d.x(), y = d.y();
+    const Rational largest = abs(x) > abs(y) ? Rational(abs(x)) : Rational(abs(y));
+    return std::array<Rational, 2>{x / largest, y / largest};
+  };
+  const auto low = scaled(arc.low), high = scaled(arc.high);
+  const Rational wl(std::hypot(high[0].get_d(), high[1].get_d()));  // equalise the lengths (both in [1, sqrt 2])
+  const Rational wh(std::hypot(low[0].get_d(), low[1].get_d()));
+  return Direction(low[0] * wl + high[0] * wh, low[1] * wl + high[1] * wh);
 }
 
 double distance_to_nearer_end(const Open_arc& arc, const Direction& d) {

@@ -3,7 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "partfeed/errors.h"
@@ -250,5 +253,33 @@ TEST_CASE("a contact normal whose angle rounds to 0 degrees comes after one at 1
     REQUIRE(design.status == Fence_design::Status::designed);
     CHECK(design.verification.passed);
     CHECK(design.verification.final_orientations.size() == 1);
+  }
+}
+
+TEST_CASE("the fence designer's saved fuzz findings design or refuse cleanly", "[fence][fuzz]") {
+  // tests/data/fuzz_regressions/fuzz_fence_design-*, replayed here in every
+  // build (scripts/fuzz.sh replays them only in the fuzzing build). Among
+  // them: a part 10^54 long whose exact directions, turned and summed, have
+  // coordinates beyond a double's range (the middle of a fence's interval
+  // once converted them to doubles: infinity, and GMP aborted).
+  std::vector<std::filesystem::path> findings;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
+    if (entry.path().filename().string().rfind("fuzz_fence_design-", 0) == 0) findings.push_back(entry.path());
+  std::sort(findings.begin(), findings.end());
+  REQUIRE(findings.size() >= 2);
+  for (const auto& path : findings) {
+    INFO(path.filename().string());
+    const Push_function push(load_part(path.string()));
+    for (const bool unconstrained : {false, true}) {
+      Fence_options options;
+      options.unconstrained = unconstrained;
+      options.max_states = 20'000;
+      try {
+        const Fence_design design = design_fences(push, options);
+        if (design.status == Fence_design::Status::designed) CHECK(design.verification.passed);
+      } catch (const Error&) {
+        // A clear refusal (a limit) is an acceptable answer.
+      }
+    }
   }
 }

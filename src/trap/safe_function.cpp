@@ -1,5 +1,6 @@
 #include "partfeed/safe_function.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -32,6 +33,7 @@ bool same_bound(const Safe_bound& a, const Safe_bound& b) {
 struct Safe_function::Impl {
   trap_detail::Star_hull star_hull;
   std::vector<trap_detail::Support_cone> cones;
+  double farthest = 0;  // the largest Support_cone::farthest
   std::vector<std::array<double, 2>> hull;  // Part::hull() in the part frame
   std::vector<Rational_point> exact_hull;    // Part::hull(), input coordinates
   std::vector<std::size_t> input_indices;
@@ -62,7 +64,7 @@ struct Safe_function::Impl {
 
   Safe_value evaluate(double alpha_degrees) const {
     const double alpha = radians(alpha_degrees);
-    const trap_detail::Safe_width w = trap_detail::safe_width(cones, alpha);
+    const trap_detail::Safe_width w = trap_detail::safe_width(cones, farthest, alpha);
     Safe_value value;
     value.width = w.width;
     switch (w.kind) {
@@ -87,7 +89,7 @@ struct Safe_function::Impl {
     return value;
   }
 
-  double width(double alpha_degrees) const { return trap_detail::safe_width(cones, radians(alpha_degrees)).width; }
+  double width(double alpha_degrees) const { return trap_detail::safe_width(cones, farthest, radians(alpha_degrees)).width; }
 
   void build_samples() {
     samples.resize(sample_count);
@@ -164,6 +166,7 @@ struct Safe_function::Impl {
 Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>()) {
   impl_->star_hull = trap_detail::build_star_hull(part);
   impl_->cones = trap_detail::support_cones(impl_->star_hull);
+  for (const auto& cone : impl_->cones) impl_->farthest = std::max(impl_->farthest, cone.farthest);
   for (const auto& v : part.hull()) {
     const Rational dx = v.x - part.center_of_mass().x, dy = v.y - part.center_of_mass().y;
     impl_->hull.push_back({dx.get_d(), dy.get_d()});

@@ -9,6 +9,8 @@ namespace partfeed::trap_detail {
 namespace {
 
 constexpr std::size_t none = static_cast<std::size_t>(-1);
+constexpr double pi = 3.14159265358979323846264338327950;
+constexpr double two_pi = 2 * pi;
 // Below this, a reach changes too little along its cone to tell a curve from
 // its corner; the corner (both largest reaches) then stands for the cone.
 constexpr double flat_slope = 1e-12;
@@ -77,11 +79,49 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
   out.corners.push_back({std::max(behind_low, behind_high), std::max(ahead_low, ahead_high), index});
 }
 
-Reaches reaches_at(const std::vector<Support_cone>& cones, double alpha) {
+// The cone whose directions contain theta (radians, any value).
+std::size_t cone_at(const std::vector<Support_cone>& cones, double theta) {
+  const double origin = cones.front().begin;
+  double t = std::fmod(theta - origin, two_pi);
+  if (t < 0) t += two_pi;
+  t += origin;
+  const auto it = std::upper_bound(cones.begin(), cones.end(), t,
+                                   [](double value, const Support_cone& c) { return value < c.begin; });
+  return it == cones.begin() ? cones.size() - 1 : static_cast<std::size_t>(it - cones.begin() - 1);
+}
+
+// The chords of the cones that can matter. The chord through C along the
+// track reaches `level` = min(its two reaches) both ways; a cone whose every
+// chord stays shorter than that along the track, both ways (its farthest end
+// times the cosine of its direction nearest the track's), is dominated by
+// it and never sets h. Walking out from the track's direction both ways,
+// that cosine only falls, so the walk stops where even the part's farthest
+// reach would fall short: on most parts well before the half turn.
+Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha) {
   Reaches out;
-  out.corners.reserve(cones.size() / 2 + 1);
   const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
-  for (std::size_t k = 0; k < cones.size(); ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+  const std::size_t count = cones.size();
+  const std::size_t axis = cone_at(cones, -alpha);
+  const Support_cone& on_axis = cones[axis];
+  const double level = std::min(radial_distance(on_axis.ahead, -alpha), radial_distance(on_axis.behind, pi - alpha));
+  auto along_track = [&](const Support_cone::Unit& u) { return cos_alpha * u.x - sin_alpha * u.y; };
+  // Whether the walk goes on to cone k, whose direction nearest the track's
+  // has cosine `nearest`; adds its chords when they can matter.
+  auto visit = [&](std::size_t k, double nearest) {
+    if (!(nearest > 0) || farthest * nearest < level) return false;
+    if (cones[k].farthest * nearest >= level) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    return true;
+  };
+  add_chords(on_axis, axis, cos_alpha, sin_alpha, out);
+  std::size_t ahead_steps = 1;
+  for (; ahead_steps < count; ++ahead_steps) {
+    const std::size_t k = (axis + ahead_steps) % count;
+    if (!visit(k, along_track(cones[k].begin_direction))) break;
+  }
+  for (std::size_t step = 1; step + ahead_steps < count; ++step) {
+    const std::size_t k = (axis + count - step) % count;
+    if (!visit(k, along_track(cones[k].end_direction))) break;
+  }
   return out;
 }
 
@@ -138,8 +178,8 @@ struct Best {
 
 }  // namespace
 
-Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha) {
-  Reaches reaches = reaches_at(cones, alpha);
+Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha) {
+  Reaches reaches = reaches_at(cones, farthest, alpha);
   drop_dominated(reaches);
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;

@@ -36,6 +36,10 @@ struct Safe_width {
 };
 
 // alpha in radians: the rotation from the part frame to the track frame.
-Safe_width safe_width(const std::vector<Support_cone>& cones, double alpha);
+// `cones` as support_cones() makes them (in order of direction, one full
+// turn); `farthest` the largest Support_cone::farthest among them, which
+// lets an evaluation skip the cones turned too far from the track's
+// direction to matter.
+Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha);
 
 }  // namespace partfeed::trap_detail

@@ -56,6 +56,7 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     cone.ahead_at_end = radial_distance(cone.ahead, cone.end);
     cone.behind_at_begin = radial_distance(cone.behind, cone.begin + pi);
     cone.behind_at_end = radial_distance(cone.behind, cone.end + pi);
+    cone.farthest = std::max({cone.ahead_at_begin, cone.ahead_at_end, cone.behind_at_begin, cone.behind_at_end});
     cones.push_back(cone);
   }
   return cones;

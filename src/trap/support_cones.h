@@ -28,6 +28,9 @@ struct Support_cone {
   Unit ahead_normal, behind_normal;      // u(normal) of the two edges' lines
   double ahead_at_begin = 0, ahead_at_end = 0;    // distance from C to the star hull at begin, end
   double behind_at_begin = 0, behind_at_end = 0;  // the same at begin + pi, end + pi
+  // The largest of those four: no end of the cone's chords lies farther
+  // from C (the distance along an edge's line is convex in the angle).
+  double farthest = 0;
 };
 
 // Cones covering one full turn of beta, counter-clockwise from the first

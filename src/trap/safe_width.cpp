@@ -142,7 +142,12 @@ void drop_dominated(Reaches& reaches) {
   for (const auto& c : curves) longest = std::max(longest, c.high);
   if (!(longest > 0)) return;
   const double scale = static_cast<double>(count) / longest;
-  auto bucket = [&](double behind) { return std::min(count - 1, static_cast<std::size_t>(behind * scale)); };
+  // (A rear reach can come out a little below 0 where a cone's chord ends
+  // on an edge seen almost edge-on: the lowest bucket.)
+  auto bucket = [&](double behind) {
+    const double position = behind * scale;
+    return position > 0 ? std::min(count - 1, static_cast<std::size_t>(position)) : std::size_t{0};
+  };
   // beyond[b]: the farthest front reach of a chord in a bucket above b.
   std::vector<double> beyond(count, 0.0);
   auto note = [&](double behind, double ahead) {

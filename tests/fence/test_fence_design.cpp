@@ -256,20 +256,26 @@ TEST_CASE("a contact normal whose angle rounds to 0 degrees comes after one at 1
   }
 }
 
-TEST_CASE("the fence designer's saved fuzz findings design or refuse cleanly", "[fence][fuzz]") {
-  // tests/data/fuzz_regressions/fuzz_fence_design-*, replayed here in every
-  // build (scripts/fuzz.sh replays them only in the fuzzing build). Among
-  // them: a part 10^54 long whose exact directions, turned and summed, have
+TEST_CASE("the saved fuzz findings get fence designs or clear refusals", "[fence][fuzz]") {
+  // Every file in tests/data/fuzz_regressions/, replayed here in every build
+  // (scripts/fuzz.sh replays them only in the fuzzing build). Among them: a
+  // part 10^54 long whose exact directions, turned and summed, have
   // coordinates beyond a double's range (the middle of a fence's interval
   // once converted them to doubles: infinity, and GMP aborted).
   std::vector<std::filesystem::path> findings;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
-    if (entry.path().filename().string().rfind("fuzz_fence_design-", 0) == 0) findings.push_back(entry.path());
+    findings.push_back(entry.path());
   std::sort(findings.begin(), findings.end());
-  REQUIRE(findings.size() >= 2);
+  REQUIRE(findings.size() >= 3);
   for (const auto& path : findings) {
     INFO(path.filename().string());
-    const Push_function push(load_part(path.string()));
+    Part part({{0, 0}, {1, 0}, {0, 1}});
+    try {
+      part = load_part(path.string());
+    } catch (const Error&) {
+      continue;  // a finding of the reader: refused, as it should be
+    }
+    const Push_function push(part);
     for (const bool unconstrained : {false, true}) {
       Fence_options options;
       options.unconstrained = unconstrained;

@@ -3,6 +3,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part_reader.h"
@@ -190,4 +196,36 @@ TEST_CASE("a part too long for its width to resolve in doubles is refused with i
   const Push_function sliver_push(sliver);
   CHECK(design_guillotine_trap(sliver, sliver_push, Safe_function(sliver)).reason ==
         No_trap_reason::parallel_stable_edges);
+}
+
+TEST_CASE("the saved fuzz findings get trap designs or clear refusals", "[trap][fuzz]") {
+  // Every file in tests/data/fuzz_regressions/, replayed here in every build
+  // (scripts/fuzz.sh replays them only in the fuzzing build), as the trap
+  // harness does. Among them: a part 10^31 long, whose rear reaches round
+  // below 0 (F_safe once turned them into bucket indices, undefined
+  // behaviour), and which trap design refuses with Limit_exceeded.
+  std::vector<std::filesystem::path> findings;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
+    findings.push_back(entry.path());
+  std::sort(findings.begin(), findings.end());
+  REQUIRE(findings.size() >= 3);
+  for (const auto& path : findings) {
+    INFO(path.filename().string());
+    Part part({{0, 0}, {1, 0}, {0, 1}});
+    try {
+      part = load_part(path.string());
+    } catch (const Error&) {
+      continue;  // a finding of the reader: refused, as it should be
+    }
+    const Push_function push(part);
+    const Safe_function safe(part);
+    for (double width : safe.samples()) CHECK((std::isfinite(width) && width >= 0));
+    try {
+      const Trap_design design = design_guillotine_trap(part, push, safe);
+      if (design.status == Trap_status::designed) CHECK(design.verified);
+      else CHECK_FALSE(design.message.empty());
+    } catch (const Error&) {
+      // A clear refusal (a limit) is an acceptable answer.
+    }
+  }
 }

@@ -31,6 +31,7 @@
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
 #include "partfeed/safe_function.h"
+#include "trap/part_frame.h"
 #include "trap/safety_sweep.h"
 
 #ifndef PARTFEED_BUILD_TYPE
@@ -95,10 +96,7 @@ Row time_part(const bench::Outline& outline, int repetitions, bool with_design) 
                      for (int k = 0; k < 100; ++k) sink = sink + (*safe)(1.8 * k + 0.3);
                    }) / 100;
   row.table = median_seconds(repetitions, [&] { safe.emplace(part); }, [&] { sink = sink + safe->samples()[0]; });
-  trap_check::Outline sweep_outline;
-  for (const auto& v : part.vertices())
-    sweep_outline.vertices.push_back({Rational(v.x - part.center_of_mass().x).get_d(),
-                                      Rational(v.y - part.center_of_mass().y).get_d()});
+  const trap_check::Outline sweep_outline{trap_detail::about_center_of_mass(part, part.vertices())};
   const auto sweep_once = [&] {
     sink = sink + trap_check::sweep_safe_width(sweep_outline, 0.3, trap_check::Safety_rule::support_segment).lower;
   };

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "trap/part_frame.h"
 #include "trap/safe_width.h"
 #include "trap/star_hull.h"
 #include "trap/support_cones.h"
@@ -167,10 +168,7 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
   impl_->star_hull = trap_detail::build_star_hull(part);
   impl_->cones = trap_detail::support_cones(impl_->star_hull);
   for (const auto& cone : impl_->cones) impl_->farthest = std::max(impl_->farthest, cone.farthest);
-  for (const auto& v : part.hull()) {
-    const Rational dx = v.x - part.center_of_mass().x, dy = v.y - part.center_of_mass().y;
-    impl_->hull.push_back({dx.get_d(), dy.get_d()});
-  }
+  impl_->hull = trap_detail::about_center_of_mass(part, part.hull());
   impl_->exact_hull = part.hull();
   impl_->input_indices = part.input_indices();
   impl_->vertex_count = part.vertices().size();

@@ -6,6 +6,7 @@
 
 #include "partfeed/guillotine_trap.h"
 #include "trap/orientation_on_track.h"
+#include "trap/part_frame.h"
 #include "trap/safety_sweep.h"
 
 namespace partfeed {
@@ -15,13 +16,7 @@ namespace {
 constexpr double degree = 3.14159265358979323846264338327950 / 180;
 
 trap_check::Outline outline_of(const Part& part) {
-  trap_check::Outline outline;
-  const Rational_point& c = part.center_of_mass();
-  for (const auto& v : part.vertices()) {
-    const Rational dx = v.x - c.x, dy = v.y - c.y;
-    outline.vertices.push_back({dx.get_d(), dy.get_d()});
-  }
-  return outline;
+  return {trap_detail::about_center_of_mass(part, part.vertices())};
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "trap/orientation_on_track.h"
+#include "trap/part_frame.h"
 
 namespace partfeed {
 
@@ -249,10 +250,7 @@ std::string orientation_name(int index) { return "orientation " + std::to_string
 
 // The hull's width: the least distance between two parallel lines enclosing
 // it, attained with one line through a hull edge (rotating calipers).
-double hull_width(const Part& part) {
-  std::vector<std::array<double, 2>> hull;
-  for (const auto& v : part.hull())
-    hull.push_back({Rational(v.x - part.center_of_mass().x).get_d(), Rational(v.y - part.center_of_mass().y).get_d()});
+double hull_width(const std::vector<std::array<double, 2>>& hull) {
   const std::size_t n = hull.size();
   double least = INFINITY;
   std::size_t far = 1;
@@ -320,8 +318,8 @@ bool no_trap_exactly(const Push_function& push, std::size_t p, Trap_design& desi
 // Safe widths are evaluated in doubles: a part far longer than it is wide
 // has features that rounding at its length swamps, and neither the search
 // nor the brute-force check could tell its orientations apart.
-void check_proportions(const Part& part) {
-  const double width = hull_width(part);
+void check_proportions(const Part& part, const std::vector<std::array<double, 2>>& hull) {
+  const double width = hull_width(hull);
   if (width * max_aspect_ratio >= part.diameter()) return;
   std::ostringstream out;
   out << "the part is " << part.diameter() / width << " times as long as it is wide; guillotine-trap design "
@@ -441,13 +439,12 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   design.orientations = describe_orientations(push);
   const std::size_t p = static_cast<std::size_t>(preferred - 1);
   if (no_trap_exactly(push, p, design)) return design;
-  check_proportions(part);
+  const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
+  check_proportions(part, hull);
 
   const Allowed_shifts allowed(options);
   double radius = 0;
-  for (const auto& v : part.hull())
-    radius = std::max(radius, std::hypot(Rational(v.x - part.center_of_mass().x).get_d(),
-                                         Rational(v.y - part.center_of_mass().y).get_d()));
+  for (const auto& v : hull) radius = std::max(radius, std::hypot(v[0], v[1]));
   // Leads below this are ties to the evaluation and the brute-force check.
   const double least_lead = lead_resolution * part.diameter();
   std::vector<double> alphas;

@@ -103,7 +103,12 @@ Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, doub
   const std::size_t count = cones.size();
   const std::size_t axis = cone_at(cones, -alpha);
   const Support_cone& on_axis = cones[axis];
-  const double level = std::min(radial_distance(on_axis.ahead, -alpha), radial_distance(on_axis.behind, pi - alpha));
+  // (Never above the cone's farthest end, the bound the walk compares it
+  // with: on an edge seen almost edge-on, rounding can inflate the distance
+  // along the ray, and a level above the true reach would skip cones that
+  // matter.)
+  const double level = std::min({radial_distance(on_axis.ahead, -alpha), radial_distance(on_axis.behind, pi - alpha),
+                                 on_axis.farthest});
   auto along_track = [&](const Support_cone::Unit& u) { return cos_alpha * u.x - sin_alpha * u.y; };
   // Whether the walk goes on to cone k, whose direction nearest the track's
   // has cosine `nearest`; adds its chords when they can matter.

@@ -5,9 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "partfeed/safe_function.h"
+#include "trap/safe_width.h"
+#include "trap/star_hull.h"
+#include "trap/support_cones.h"
 #include "trap/trap_test_parts.h"
 
 using namespace partfeed;
@@ -38,6 +42,29 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
                          << bounds.upper << "]");
       CHECK(width >= bounds.lower - slack);
       CHECK(width <= bounds.upper + slack);
+    }
+  }
+}
+
+TEST_CASE("the cones F_safe skips change no value", "[trap][property]") {
+  // The evaluation skips the cones that the chord along the track dominates;
+  // with every cone's farthest reach set to infinity it skips none. Both
+  // must give the same value, to the bit: the skipped chords never set h.
+  // (The chords it then drops as dominated are covered by the comparison
+  // with the sweep above.)
+  for (std::size_t i = 0; i < 240; ++i) {
+    const Trap_test_part t = trap_test_part(seed + 2, i);
+    const auto cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+    double farthest = 0;
+    for (const auto& cone : cones) farthest = std::max(farthest, cone.farthest);
+    auto unpruned = cones;
+    for (auto& cone : unpruned) cone.farthest = INFINITY;
+    Rng rng(seed + 2000 + i);
+    for (int k = 0; k < 40; ++k) {
+      const double alpha = 2 * M_PI * uniform_unit(rng);
+      INFO(t.description << " at alpha " << alpha / degree);
+      CHECK(trap_detail::safe_width(cones, farthest, alpha).width ==
+            trap_detail::safe_width(unpruned, INFINITY, alpha).width);
     }
   }
 }

@@ -79,7 +79,8 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
   out.corners.push_back({std::max(behind_low, behind_high), std::max(ahead_low, ahead_high), index});
 }
 
-// The cone whose directions contain theta (radians, any value).
+// The cone whose directions contain theta (radians, within a few turns of
+// the cones' range).
 std::size_t cone_at(const std::vector<Support_cone>& cones, double theta) {
   const double origin = cones.front().begin;
   double t = std::fmod(theta - origin, two_pi);
@@ -97,10 +98,14 @@ std::size_t cone_at(const std::vector<Support_cone>& cones, double theta) {
 // it and never sets h. Walking out from the track's direction both ways,
 // that cosine only falls, so the walk stops where even the part's farthest
 // reach would fall short: on most parts well before the half turn.
-Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha) {
+Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha, bool skip_far_cones) {
   Reaches out;
   const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
   const std::size_t count = cones.size();
+  if (!skip_far_cones) {
+    for (std::size_t k = 0; k < count; ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    return out;
+  }
   const std::size_t axis = cone_at(cones, -alpha);
   const Support_cone& on_axis = cones[axis];
   // (Never above the cone's farthest end, the bound the walk compares it
@@ -188,9 +193,13 @@ struct Best {
 
 }  // namespace
 
-Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha) {
-  Reaches reaches = reaches_at(cones, farthest, alpha);
-  drop_dominated(reaches);
+Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha,
+                      const Evaluation_shortcuts& shortcuts) {
+  // One reduction for the rotation and the search for the cone on the
+  // track's direction, so that the two agree for any alpha.
+  alpha = std::remainder(alpha, two_pi);
+  Reaches reaches = reaches_at(cones, farthest, alpha, shortcuts.skip_far_cones);
+  if (shortcuts.drop_dominated) drop_dominated(reaches);
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;
 

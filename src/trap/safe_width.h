@@ -35,11 +35,19 @@ struct Safe_width {
   std::size_t ahead_cone = 0;   // the cone whose front reach sets h(x) (fall_backward: unused)
 };
 
-// alpha in radians: the rotation from the part frame to the track frame.
-// `cones` as support_cones() makes them (in order of direction, one full
-// turn); `farthest` the largest Support_cone::farthest among them, which
-// lets an evaluation skip the cones turned too far from the track's
-// direction to matter.
-Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha);
+// The two ways an evaluation avoids the chords that cannot set h; both
+// change no value (tests turn them off to check that).
+struct Evaluation_shortcuts {
+  bool skip_far_cones = true;  // cones turned too far from the track's direction
+  bool drop_dominated = true;  // chords another reaches beyond both ways, before the sort
+};
+
+// alpha in radians (any finite value): the rotation from the part frame to
+// the track frame. `cones` as support_cones() makes them (in order of
+// direction, one full turn); `farthest` the largest Support_cone::farthest
+// among them, which bounds what a cone far from the track's direction can
+// reach.
+Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha,
+                      const Evaluation_shortcuts& shortcuts = {});
 
 }  // namespace partfeed::trap_detail

@@ -380,13 +380,16 @@ Shift_scan scan_shifts(const Shift_search& search, const Allowed_shifts& allowed
   double best_found = -INFINITY;
   // A shift's lead, or, once some shift feeds, an upper bound on it when it
   // is no better than the best found: enough for the bounds below, and such
-  // a shift is never the candidate. Most shifts are such, and each other
+  // a shift is never a candidate (so only exact leads are kept in `found`,
+  // which ranks the candidates). Most shifts are such, and each other
   // orientation evaluated costs a sweep of the part. (Until a shift feeds,
   // leads are exact: they give the shortfall when none does.)
   auto lead_of = [&](double shift) {
     const Shift_values v = search.direct(shift, best_found > least_lead ? best_found : -INFINITY);
-    found.push_back({shift, v.lead()});
-    if (v.exact) best_found = std::max(best_found, v.lead());
+    if (v.exact) {
+      found.push_back({shift, v.lead()});
+      best_found = std::max(best_found, v.lead());
+    }
     return v.lead();
   };
   auto worth = [&](double bound) { return bound > std::max(least_lead, best_found + slack); };

@@ -201,9 +201,11 @@ TEST_CASE("a part too long for its width to resolve in doubles is refused with i
 TEST_CASE("the saved fuzz findings get trap designs or clear refusals", "[trap][fuzz]") {
   // Every file in tests/data/fuzz_regressions/, replayed here in every build
   // (scripts/fuzz.sh replays them only in the fuzzing build), as the trap
-  // harness does. Among them: a part 10^31 long, whose rear reaches round
-  // below 0 (F_safe once turned them into bucket indices, undefined
-  // behaviour), and which trap design refuses with Limit_exceeded.
+  // harness does. Among them: a part 10^31 long, which trap design refuses
+  // with Limit_exceeded, and whose rear reaches round below 0 (F_safe once
+  // cast them to bucket indices: undefined behaviour that only clang's
+  // UBSan, in scripts/fuzz.sh, reports; GCC's -fsanitize=undefined does not
+  // check float casts).
   std::vector<std::filesystem::path> findings;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
     findings.push_back(entry.path());

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "partfeed/safe_function.h"
 #include "trap/safe_width.h"
@@ -46,25 +47,27 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
   }
 }
 
-TEST_CASE("the cones F_safe skips change no value", "[trap][property]") {
-  // The evaluation skips the cones that the chord along the track dominates;
-  // with every cone's farthest reach set to infinity it skips none. Both
-  // must give the same value, to the bit: the skipped chords never set h.
-  // (The chords it then drops as dominated are covered by the comparison
-  // with the sweep above.)
-  for (std::size_t i = 0; i < 240; ++i) {
-    const Trap_test_part t = trap_test_part(seed + 2, i);
-    const auto cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+TEST_CASE("the chords F_safe skips or drops change no value", "[trap][property]") {
+  // The evaluation skips the cones that the chord along the track dominates
+  // and drops dominated chords before its sweep; with both shortcuts off it
+  // adds every cone's chords and sorts them all. Both must give the same
+  // value, to the bit: those chords never set h. (Not on parts whose
+  // reaches doubles cannot resolve, such as the fuzz finding 10^31 long and
+  // 10 wide, which trap design refuses: there both values are rounding.)
+  std::vector<Part> parts;
+  for (std::size_t i = 0; i < 240; ++i) parts.push_back(trap_test_part(seed + 2, i).part);
+  trap_detail::Evaluation_shortcuts none;
+  none.skip_far_cones = none.drop_dominated = false;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto cones = trap_detail::support_cones(trap_detail::build_star_hull(parts[i]));
     double farthest = 0;
     for (const auto& cone : cones) farthest = std::max(farthest, cone.farthest);
-    auto unpruned = cones;
-    for (auto& cone : unpruned) cone.farthest = INFINITY;
     Rng rng(seed + 2000 + i);
     for (int k = 0; k < 40; ++k) {
       const double alpha = 2 * M_PI * uniform_unit(rng);
-      INFO(t.description << " at alpha " << alpha / degree);
+      INFO("part " << i << " at alpha " << alpha / degree);
       CHECK(trap_detail::safe_width(cones, farthest, alpha).width ==
-            trap_detail::safe_width(unpruned, INFINITY, alpha).width);
+            trap_detail::safe_width(cones, farthest, alpha, none).width);
     }
   }
 }

@@ -8,7 +8,7 @@
 // Usage: bench_trap [--quick] [--max-size N] [--max-design-size N] [--shape ellipse|star]
 //   --quick              sizes 10^2 and 10^3, one repetition: a smoke run for ctest.
 //   --max-size N         largest size timed (default 10^5).
-//   --max-design-size N  largest size whose whole design is timed (default 10^4:
+//   --max-design-size N  largest size whose whole design is timed (default 10^5;
 //                        above it only the safe function and the sweep).
 
 
@@ -126,7 +126,7 @@ Row time_part(const bench::Outline& outline, int repetitions, bool with_design) 
 int main(int argc, char** argv) {
   bool quick = false;
   std::size_t max_size = 100000;
-  std::size_t max_design_size = 10000;
+  std::size_t max_design_size = 100000;
   std::string only_shape;
   std::string command = "bench_trap";
   for (int i = 1; i < argc; ++i) {

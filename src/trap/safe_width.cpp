@@ -98,13 +98,15 @@ std::size_t cone_at(const std::vector<Support_cone>& cones, double theta) {
 // it and never sets h. Walking out from the track's direction both ways,
 // that cosine only falls, so the walk stops where even the part's farthest
 // reach would fall short: on most parts well before the half turn.
-Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha, bool skip_far_cones) {
-  Reaches out;
+void reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha, bool skip_far_cones,
+                Reaches& out) {
+  out.corners.clear();
+  out.curves.clear();
   const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
   const std::size_t count = cones.size();
   if (!skip_far_cones) {
     for (std::size_t k = 0; k < count; ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
-    return out;
+    return;
   }
   const std::size_t axis = cone_at(cones, -alpha);
   const Support_cone& on_axis = cones[axis];
@@ -132,7 +134,7 @@ Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, doub
     const std::size_t k = (axis + count - step) % count;
     if (!visit(k, along_track(cones[k].end_direction))) break;
   }
-  return out;
+  return;
 }
 
 // A chord that another reaches farther behind C than and at least as far
@@ -142,7 +144,7 @@ Reaches reaches_at(const std::vector<Support_cone>& cones, double farthest, doub
 // chords go when a chord of a strictly higher bucket reaches as far ahead as
 // any of them (a curve reaches farthest ahead at its low end). Bucket order
 // implies strict order of rear reach, since rounding a product is monotone.
-void drop_dominated(Reaches& reaches) {
+void drop_dominated(Reaches& reaches, std::vector<double>& beyond) {
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;
   const std::size_t count = corners.size() + curves.size();
@@ -159,7 +161,7 @@ void drop_dominated(Reaches& reaches) {
     return position > 0 ? std::min(count - 1, static_cast<std::size_t>(position)) : std::size_t{0};
   };
   // beyond[b]: the farthest front reach of a chord in a bucket above b.
-  std::vector<double> beyond(count, 0.0);
+  beyond.assign(count, 0.0);
   auto note = [&](double behind, double ahead) {
     const std::size_t b = bucket(behind);
     if (b > 0) beyond[b - 1] = std::max(beyond[b - 1], ahead);
@@ -176,6 +178,22 @@ void drop_dominated(Reaches& reaches) {
   curves.erase(std::remove_if(curves.begin(), curves.end(), [&](const Curve& c) { return dominated(c.high, c.ahead_at_low); }),
                curves.end());
 }
+
+// The sweep's events: every rear reach at which a chord enters or a curve
+// saturates (and x = 0, which closes the sweep).
+enum class Event_kind { corner, curve_entry, curve_saturation, origin };
+struct Event {
+  double x;
+  Event_kind kind;
+  std::size_t index;
+};
+
+struct Workspace {
+  Reaches reaches;
+  std::vector<double> beyond;
+  std::vector<Event> events;
+  std::vector<std::size_t> growing;
+};
 
 // Keeps the smallest candidate. Candidates within rounding of the best (ties,
 // as on centrally symmetric parts, where falling forward and backward come
@@ -198,21 +216,21 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, d
   // One reduction for the rotation and the search for the cone on the
   // track's direction, so that the two agree for any alpha.
   alpha = std::remainder(alpha, two_pi);
-  Reaches reaches = reaches_at(cones, farthest, alpha, shortcuts.skip_far_cones);
-  if (shortcuts.drop_dominated) drop_dominated(reaches);
+  // Scratch space kept per thread: an evaluation allocates nothing once the
+  // vectors have grown to the part's size (the table and the search
+  // evaluate thousands of times). It holds on to the largest part's size,
+  // a few MB at 10^5 vertices, for the thread's life.
+  thread_local Workspace workspace;
+  Reaches& reaches = workspace.reaches;
+  reaches_at(cones, farthest, alpha, shortcuts.skip_far_cones, reaches);
+  if (shortcuts.drop_dominated) drop_dominated(reaches, workspace.beyond);
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;
 
   // Events: every rear reach at which a chord enters or a curve saturates,
   // farthest first (one sort; x = 0 closes the sweep).
-  enum class Event_kind { corner, curve_entry, curve_saturation, origin };
-  struct Event {
-    double x;
-    Event_kind kind;
-    std::size_t index;
-  };
-  std::vector<Event> events;
-  events.reserve(1 + corners.size() + 2 * curves.size());
+  std::vector<Event>& events = workspace.events;
+  events.clear();
   events.push_back({0.0, Event_kind::origin, 0});
   for (std::size_t i = 0; i < corners.size(); ++i) events.push_back({corners[i].behind, Event_kind::corner, i});
   for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -243,7 +261,8 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, d
 
   double constant = 0;  // the largest front reach that no longer depends on x
   std::size_t constant_cone = none;
-  std::vector<std::size_t> growing;
+  std::vector<std::size_t>& growing = workspace.growing;
+  growing.clear();
 
   // h(x) on the current interval, and which cone gives it.
   auto front_reach = [&](double x) {

@@ -2,9 +2,9 @@
 add_library(partfeed_test_main STATIC support/catch_main.cpp)
 target_link_libraries(partfeed_test_main PUBLIC Catch2::Catch2)
 
-add_library(partfeed_test_support STATIC support/random_parts.cpp support/svg_inspection.cpp)
+add_library(partfeed_test_support STATIC support/random_parts.cpp support/svg_inspection.cpp support/fuzz_findings.cpp)
 target_include_directories(partfeed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(partfeed_test_support PUBLIC partfeed_core partfeed_warnings)
+target_link_libraries(partfeed_test_support PUBLIC partfeed_core partfeed_io partfeed_warnings)
 
 set(PARTFEED_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 set(PARTFEED_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

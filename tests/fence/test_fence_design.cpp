@@ -3,9 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,6 +13,7 @@
 #include "partfeed/part.h"
 #include "partfeed/part_reader.h"
 #include "partfeed/push_function.h"
+#include "support/fuzz_findings.h"
 
 using namespace partfeed;
 
@@ -257,25 +256,14 @@ TEST_CASE("a contact normal whose angle rounds to 0 degrees comes after one at 1
 }
 
 TEST_CASE("the saved fuzz findings get fence designs or clear refusals", "[fence][fuzz]") {
-  // Every file in tests/data/fuzz_regressions/, replayed here in every build
-  // (scripts/fuzz.sh replays them only in the fuzzing build). Among them: a
-  // part 10^54 long whose exact directions, turned and summed, have
-  // coordinates beyond a double's range (the middle of a fence's interval
-  // once converted them to doubles: infinity, and GMP aborted).
-  std::vector<std::filesystem::path> findings;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
-    findings.push_back(entry.path());
-  std::sort(findings.begin(), findings.end());
+  // Among them: a part 10^54 long whose exact directions, turned and summed,
+  // have coordinates beyond a double's range (the middle of a fence's
+  // interval once converted them to doubles: infinity, and GMP aborted).
+  const auto findings = test::saved_fuzz_findings(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions");
   REQUIRE(findings.size() >= 3);
-  for (const auto& path : findings) {
-    INFO(path.filename().string());
-    Part part({{0, 0}, {1, 0}, {0, 1}});
-    try {
-      part = load_part(path.string());
-    } catch (const Error&) {
-      continue;  // a finding of the reader: refused, as it should be
-    }
-    const Push_function push(part);
+  for (const auto& finding : findings) {
+    INFO(finding.name);
+    const Push_function push(finding.part);
     for (const bool unconstrained : {false, true}) {
       Fence_options options;
       options.unconstrained = unconstrained;

@@ -3,15 +3,13 @@
 
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part_reader.h"
+#include "support/fuzz_findings.h"
 
 using namespace partfeed;
 
@@ -199,33 +197,24 @@ TEST_CASE("a part too long for its width to resolve in doubles is refused with i
 }
 
 TEST_CASE("the saved fuzz findings get trap designs or clear refusals", "[trap][fuzz]") {
-  // Every file in tests/data/fuzz_regressions/, replayed here in every build
-  // (scripts/fuzz.sh replays them only in the fuzzing build), as the trap
-  // harness does. Among them: a part 10^31 long, which trap design refuses
-  // with Limit_exceeded, and whose rear reaches round below 0 (F_safe once
-  // cast them to bucket indices: undefined behaviour that only clang's
-  // UBSan, in scripts/fuzz.sh, reports; GCC's -fsanitize=undefined does not
-  // check float casts).
-  std::vector<std::filesystem::path> findings;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions"))
-    findings.push_back(entry.path());
-  std::sort(findings.begin(), findings.end());
+  // As the trap harness checks them. Among them: a part 10^31 long, which
+  // trap design refuses with Limit_exceeded, and whose rear reaches round
+  // below 0 (F_safe once cast them to bucket indices: undefined behaviour
+  // that only clang's UBSan, in scripts/fuzz.sh, reports; GCC's
+  // -fsanitize=undefined does not check float casts).
+  const auto findings = test::saved_fuzz_findings(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions");
   REQUIRE(findings.size() >= 3);
-  for (const auto& path : findings) {
-    INFO(path.filename().string());
-    Part part({{0, 0}, {1, 0}, {0, 1}});
-    try {
-      part = load_part(path.string());
-    } catch (const Error&) {
-      continue;  // a finding of the reader: refused, as it should be
-    }
-    const Push_function push(part);
-    const Safe_function safe(part);
+  for (const auto& finding : findings) {
+    INFO(finding.name);
+    const Push_function push(finding.part);
+    const Safe_function safe(finding.part);
     for (double width : safe.samples()) CHECK((std::isfinite(width) && width >= 0));
     try {
-      const Trap_design design = design_guillotine_trap(part, push, safe);
-      if (design.status == Trap_status::designed) CHECK(design.verified);
-      else CHECK_FALSE(design.message.empty());
+      const Trap_design design = design_guillotine_trap(finding.part, push, safe);
+      if (design.status == Trap_status::designed)
+        CHECK(design.verified);
+      else
+        CHECK_FALSE(design.message.empty());
     } catch (const Error&) {
       // A clear refusal (a limit) is an acceptable answer.
     }

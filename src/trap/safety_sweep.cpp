@@ -373,6 +373,45 @@ class Profile {
   double near_min_x_ = infinity, near_max_x_ = -infinity;
 };
 
+// std::upper_bound in an ascending vector, in expected O(1): where each of
+// `size` equal slices of [front, back] begins. Rounding (x - front) * scale
+// is monotone in x, so a value in an earlier slice than x is below x and one
+// in a later slice above it: the answer lies in x's own slice, found there
+// by std::upper_bound, the same index as over the whole vector.
+class Sorted_lookup {
+ public:
+  explicit Sorted_lookup(const std::vector<double>& sorted) : values_(sorted) {
+    const std::size_t n = sorted.size();
+    if (n == 0) return;
+    const double range = sorted.back() - sorted.front();
+    scale_ = range > 0.0 && std::isfinite(range) ? double(n) / range : 0.0;
+    begins_.assign(n + 1, n);
+    std::size_t i = 0;
+    for (std::size_t s = 0; s <= n; ++s) {
+      while (i < n && slice(sorted[i]) < s) ++i;
+      begins_[s] = i;
+    }
+  }
+  std::size_t upper_bound(double x) const {
+    if (std::isnan(x)) return std::size_t(std::upper_bound(values_.begin(), values_.end(), x) - values_.begin());
+    if (values_.empty()) return 0;
+    const std::size_t s = slice(x);
+    const auto first = values_.begin() + std::ptrdiff_t(begins_[s]);
+    const auto last = s + 1 < begins_.size() ? values_.begin() + std::ptrdiff_t(begins_[s + 1]) : values_.end();
+    return std::size_t(std::upper_bound(first, last, x) - values_.begin());
+  }
+
+ private:
+  std::size_t slice(double x) const {
+    const double position = (x - values_.front()) * scale_;
+    if (!(position > 0.0)) return 0;
+    return position >= double(values_.size()) ? values_.size() : std::size_t(position);
+  }
+  const std::vector<double>& values_;
+  double scale_ = 0.0;
+  std::vector<std::size_t> begins_;  // begins_[s]: the first index whose value lies in slice s or later
+};
+
 // The same test at a fixed ascending list of distinct cut abscissae (those of one passes_trap call), without
 // sorting the vertices: each vertex is filed under the nearest cut on its side, each edge into a segment tree
 // over the cuts it spans. O(n log Q) for Q cuts, then O(1) per side.
@@ -807,13 +846,14 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   const std::size_t positions = ts.size();
+  const Sorted_lookup placement_lookup(ts);
   // best[i] = the largest R over the pairs with L >= ts[i] - tolerance: a pair serves the placements up to the
   // last ts[i] <= L + tolerance (ts ascending).
   const auto best_per_placement = [&](const std::vector<Pair>& pairs) {
     std::vector<double> best(positions, -infinity);
     for (const Pair& p : pairs) {
       if (p[0] < 0.0) continue;  // no corner
-      const std::size_t served = std::size_t(std::upper_bound(ts.begin(), ts.end(), p[0] + tolerance) - ts.begin());
+      const std::size_t served = placement_lookup.upper_bound(p[0] + tolerance);
       if (served > 0) best[served - 1] = std::max(best[served - 1], p[1]);
     }
     for (std::size_t i = positions - 1; i-- > 0;) best[i] = std::max(best[i], best[i + 1]);

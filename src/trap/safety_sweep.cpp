@@ -107,12 +107,17 @@ std::vector<int> best_cover(int count, const std::vector<Cover>& covers, const K
   const int size = 1 << levels;  // leaves size .. 2 size - 1; node v at depth d covers a run of 2^(levels - d)
   std::vector<int> best(2 * std::size_t(size), -1);
   std::vector<double> best_score(2 * std::size_t(size), 0.0);
-  const auto key_of = [&](int node) {  // not cached: cheap, and saves memory
-    int depth = 0;
-    while ((2 << depth) <= node) ++depth;
-    const int span = 1 << (levels - depth), lo = (node - (1 << depth)) * span;
-    return key(lo, std::min(lo + span, count) - 1);
-  };
+  // Each node's key, made once: every item offered to a node asks for it. (Nodes wholly past `count` get
+  // none; no item spans them.)
+  std::vector<decltype(key(0, 0))> node_key(2 * std::size_t(size));
+  for (int depth = 0; depth <= levels; ++depth) {
+    const int first = 1 << depth, span = 1 << (levels - depth);
+    for (int node = first; node < 2 * first; ++node) {
+      const int lo = (node - first) * span;
+      if (lo < count) node_key[std::size_t(node)] = key(lo, std::min(lo + span, count) - 1);
+    }
+  }
+  const auto key_of = [&](int node) -> const auto& { return node_key[std::size_t(node)]; };
   const auto offer = [&](int node, int item) {
     const double s = score(item, key_of(node));
     if (best[std::size_t(node)] < 0 || s > best_score[std::size_t(node)]) {

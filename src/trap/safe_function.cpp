@@ -61,7 +61,10 @@ struct Safe_function::Impl {
     return {edge_id(cones[cone].ahead.edge), edge_id(cones[cone].behind.edge)};
   }
 
-  static double radians(double alpha_degrees) { return std::remainder(alpha_degrees, 360.0) * degree; }
+  static double radians(double alpha_degrees) {
+    if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function: the orientation is not finite");
+    return std::remainder(alpha_degrees, 360.0) * degree;
+  }
 
   Safe_value evaluate(double alpha_degrees) const {
     const double alpha = radians(alpha_degrees);
@@ -174,15 +177,9 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
   impl_->vertex_count = part.vertices().size();
 }
 
-Safe_value Safe_function::at(double alpha_degrees) const {
-  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function: the orientation is not finite");
-  return impl_->evaluate(alpha_degrees);
-}
+Safe_value Safe_function::at(double alpha_degrees) const { return impl_->evaluate(alpha_degrees); }
 
-double Safe_function::operator()(double alpha_degrees) const {
-  if (!std::isfinite(alpha_degrees)) throw std::invalid_argument("Safe_function: the orientation is not finite");
-  return impl_->width(alpha_degrees);
-}
+double Safe_function::operator()(double alpha_degrees) const { return impl_->width(alpha_degrees); }
 
 const std::vector<double>& Safe_function::samples() const {
   std::call_once(impl_->samples_built, [this] { impl_->build_samples(); });

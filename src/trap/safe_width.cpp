@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trap/angular_intervals.h"
+
 namespace partfeed::trap_detail {
 
 namespace {
@@ -79,18 +81,6 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
   out.corners.push_back({std::max(behind_low, behind_high), std::max(ahead_low, ahead_high), index});
 }
 
-// The cone whose directions contain theta (radians, within a few turns of
-// the cones' range).
-std::size_t cone_at(const std::vector<Support_cone>& cones, double theta) {
-  const double origin = cones.front().begin;
-  double t = std::fmod(theta - origin, two_pi);
-  if (t < 0) t += two_pi;
-  t += origin;
-  const auto it = std::upper_bound(cones.begin(), cones.end(), t,
-                                   [](double value, const Support_cone& c) { return value < c.begin; });
-  return it == cones.begin() ? cones.size() - 1 : static_cast<std::size_t>(it - cones.begin() - 1);
-}
-
 // The chords of the cones that can matter. The chord through C along the
 // track reaches `level` = min(its two reaches) both ways; a cone whose every
 // chord stays shorter than that along the track, both ways (its farthest end
@@ -108,7 +98,7 @@ void reaches_at(const std::vector<Support_cone>& cones, double farthest, double 
     for (std::size_t k = 0; k < count; ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
     return;
   }
-  const std::size_t axis = cone_at(cones, -alpha);
+  const std::size_t axis = interval_at(cones, -alpha);
   const Support_cone& on_axis = cones[axis];
   // (Never above the cone's farthest end, the bound the walk compares it
   // with: on an edge seen almost edge-on, rounding can inflate the distance
@@ -134,7 +124,6 @@ void reaches_at(const std::vector<Support_cone>& cones, double farthest, double 
     const std::size_t k = (axis + count - step) % count;
     if (!visit(k, along_track(cones[k].end_direction))) break;
   }
-  return;
 }
 
 // A chord that another reaches farther behind C than and at least as far

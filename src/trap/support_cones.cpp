@@ -3,23 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trap/angular_intervals.h"
+
 namespace partfeed::trap_detail {
 
 namespace {
 
 constexpr double pi = 3.14159265358979323846264338327950;
 constexpr double two_pi = 2 * pi;
-
-// Index of the piece whose interval contains theta (pieces cover one turn
-// from `origin`).
-std::size_t piece_at(const std::vector<Radial_piece>& pieces, double origin, double theta) {
-  double t = std::fmod(theta - origin, two_pi);
-  if (t < 0) t += two_pi;
-  t += origin;
-  auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
-                             [](double value, const Radial_piece& p) { return value < p.begin; });
-  return it == pieces.begin() ? pieces.size() - 1 : static_cast<std::size_t>(it - pieces.begin() - 1);
-}
 
 }  // namespace
 
@@ -46,8 +37,8 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     Support_cone cone;
     cone.begin = breaks[k];
     cone.end = breaks[k + 1];
-    cone.ahead = pieces[piece_at(pieces, origin, middle)];
-    cone.behind = pieces[piece_at(pieces, origin, middle + pi)];
+    cone.ahead = pieces[interval_at(pieces, middle)];
+    cone.behind = pieces[interval_at(pieces, middle + pi)];
     cone.begin_direction = {std::cos(cone.begin), std::sin(cone.begin)};
     cone.end_direction = {std::cos(cone.end), std::sin(cone.end)};
     cone.ahead_normal = {std::cos(cone.ahead.normal), std::sin(cone.ahead.normal)};

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "partfeed/part.h"
 #include "partfeed/part_reader.h"
@@ -88,6 +89,13 @@ TEST_CASE("F_safe has period 180 degrees", "[trap][safe]") {
       CHECK(safe(alpha + 180) == Approx(safe(alpha)).epsilon(1e-9));
     }
   }
+}
+
+TEST_CASE("F_safe refuses an orientation that is not finite", "[trap][safe]") {
+  const Safe_function safe(data_part("triangle.json"));
+  CHECK_THROWS_AS(safe.at(NAN), std::invalid_argument);
+  CHECK_THROWS_AS(safe(INFINITY), std::invalid_argument);
+  CHECK_THROWS_AS(safe(-INFINITY), std::invalid_argument);
 }
 
 TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their middles", "[trap][safe]") {

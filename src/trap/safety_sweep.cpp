@@ -27,6 +27,7 @@ constexpr double bisection_relative_tolerance = 1e-10;
 constexpr double refinement_min_width = 1e-11;      // radians
 constexpr double critical_placement_offset = 1e-9;  // of the part's size: passes_trap's placements beyond each L
 constexpr int max_resolution = 10'000'000;
+constexpr int screen_stride = 25;                  // passes_trap screens every 25th evenly spaced placement
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
@@ -416,6 +417,23 @@ class Sorted_lookup {
   double scale_ = 0.0;
   std::vector<std::size_t> begins_;  // begins_[s]: the first index whose value lies in slice s or later
 };
+
+// For each of the ascending placements ts (C that far past the near cut line), the largest R over the pairs
+// with L >= ts[i] - tolerance, -infinity where there is none: a pair serves the placements up to the last
+// ts[i] <= L + tolerance. Pairs with L < 0 (no corner) serve none.
+std::vector<double> best_reach_per_placement(const std::vector<Pair>& pairs, const std::vector<double>& ts,
+                                             double tolerance) {
+  std::vector<double> best(ts.size(), -infinity);
+  if (ts.empty()) return best;
+  const Sorted_lookup placement_lookup(ts);
+  for (const Pair& p : pairs) {
+    if (p[0] < 0.0) continue;
+    const std::size_t served = placement_lookup.upper_bound(p[0] + tolerance);
+    if (served > 0) best[served - 1] = std::max(best[served - 1], p[1]);
+  }
+  for (std::size_t i = ts.size() - 1; i-- > 0;) best[i] = std::max(best[i], best[i + 1]);
+  return best;
+}
 
 // The same test at a fixed ascending list of distinct cut abscissae (those of one passes_trap call), without
 // sorting the vertices: each vertex is filed under the nearest cut on its side, each edge into a segment tree
@@ -816,24 +834,45 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   // lies at least offset behind C along m, ahead iff at least width - offset ahead.
   const auto offset = [&](int k) { return k == placements ? width : width * k / placements; };
 
+  // The screen: every screen_stride-th evenly spaced placement (the same values), tested first. A part that
+  // falls mostly falls at one of them, and a rejection needs only one unsafe placement; the whole test runs
+  // only where the screen finds none. The verdict is the whole test's: it tests these placements too.
+  std::vector<double> screen;
+  for (int k = 0; k < placements; k += screen_stride) screen.push_back(offset(k));
+  screen.push_back(offset(placements));
+
   if (rule == Safety_rule::physical) {
-    // The cut lines relative to C, along m: x = -offset behind, x = width - offset ahead.
-    std::vector<double> cuts;
-    cuts.reserve(2 * std::size_t(placements) + 2);
-    for (int k = placements; k >= 0; --k) cuts.push_back(-offset(k));
-    for (int k = placements; k >= 0; --k) cuts.push_back(width - offset(k));
-    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());  // ascending: -width .. 0 .. width
-    const Cut_profile profile(vertices_, m, cuts, tolerance);
-    const auto cut = [&](double x) { return std::size_t(std::lower_bound(cuts.begin(), cuts.end(), x) - cuts.begin()); };
-    for (int k = 0; k <= placements; ++k) {
-      const double t = offset(k);
-      if (!hull_contains_c(profile.behind(cut(-t)), profile.ahead(cut(width - t)))) return false;
-    }
-    return true;
+    // Every placement of the ascending offsets, C-relative: the cut lines at x = -offset behind and
+    // x = width - offset ahead, along m.
+    const auto all_safe = [&](const std::vector<double>& offsets) {
+      std::vector<double> cuts;
+      cuts.reserve(2 * offsets.size());
+      for (auto t = offsets.rbegin(); t != offsets.rend(); ++t) cuts.push_back(-*t);
+      for (auto t = offsets.rbegin(); t != offsets.rend(); ++t) cuts.push_back(width - *t);
+      cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());  // ascending: -width .. 0 .. width
+      const Cut_profile profile(vertices_, m, cuts, tolerance);
+      const auto cut = [&](double x) { return std::size_t(std::lower_bound(cuts.begin(), cuts.end(), x) - cuts.begin()); };
+      for (double t : offsets)
+        if (!hull_contains_c(profile.behind(cut(-t)), profile.ahead(cut(width - t)))) return false;
+      return true;
+    };
+    if (!all_safe(screen)) return false;
+    std::vector<double> offsets;
+    for (int k = 0; k <= placements; ++k) offsets.push_back(offset(k));
+    return all_safe(offsets);
   }
 
   std::vector<Pair> samples, corners;
   frame_pairs(m, samples, corners);
+  {
+    // Unsafe at a screened placement: no sampled segment is active, nor could one between samples be.
+    const std::vector<double> screen_sample = best_reach_per_placement(samples, screen, tolerance);
+    const std::vector<double> screen_corner = best_reach_per_placement(corners, screen, tolerance);
+    for (std::size_t i = 0; i < screen.size(); ++i) {
+      const double need_ahead = width - screen[i];
+      if (screen_sample[i] < need_ahead - tolerance && screen_corner[i] < need_ahead - tolerance) return false;
+    }
+  }
   // The placements: the evenly spaced ones, plus one just beyond 0 and just beyond the behind-end L of every
   // sampled segment (C a little more than L past the near cut line). The unsafe placements form intervals (x, y) that start
   // just beyond a value x where M(t) = sup{R : L >= t} drops -- the L of the last segment in reach, which is
@@ -851,21 +890,8 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   const std::size_t positions = ts.size();
-  const Sorted_lookup placement_lookup(ts);
-  // best[i] = the largest R over the pairs with L >= ts[i] - tolerance: a pair serves the placements up to the
-  // last ts[i] <= L + tolerance (ts ascending).
-  const auto best_per_placement = [&](const std::vector<Pair>& pairs) {
-    std::vector<double> best(positions, -infinity);
-    for (const Pair& p : pairs) {
-      if (p[0] < 0.0) continue;  // no corner
-      const std::size_t served = placement_lookup.upper_bound(p[0] + tolerance);
-      if (served > 0) best[served - 1] = std::max(best[served - 1], p[1]);
-    }
-    for (std::size_t i = positions - 1; i-- > 0;) best[i] = std::max(best[i], best[i + 1]);
-    return best;
-  };
-  const std::vector<double> best_sample = best_per_placement(samples);
-  const std::vector<double> best_corner = best_per_placement(corners);
+  const std::vector<double> best_sample = best_reach_per_placement(samples, ts, tolerance);
+  const std::vector<double> best_corner = best_reach_per_placement(corners, ts, tolerance);
   const std::size_t count = lines_.size();
 
   struct Point {

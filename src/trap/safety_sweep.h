@@ -122,6 +122,10 @@
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
+//   passes_trap, either rule, first screens every 25th evenly spaced placement (the same values, tested the
+//     same way, without the sort and without bisection): an unsafe one there is the answer, false, in
+//     O(D + n) (support) or O(n) (physical); only a part that the screen finds safe everywhere (or in need
+//     of bisection) pays for the whole test. The verdicts are the whole test's.
 // The free functions keep the last Sweep_model built on the calling thread
 // and reuse it while the outline (compared vertex by vertex, O(n)) and the
 // resolution are unchanged; code that checks one outline many times can hold

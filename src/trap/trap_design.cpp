@@ -43,6 +43,8 @@ constexpr double max_aspect_ratio = 1e6;
 constexpr int golden_iterations = 12;
 // Ends of the feeding ranges, in degrees (reported to three decimals).
 constexpr double range_end_precision = 1e-4;
+// Room for rounding in bounds from values at nearby shifts, of the radius.
+constexpr double rounding_room = 1e-9;
 
 
 // F_safe(alpha_j + s) for every j, from a table (`interpolate`) or directly.
@@ -74,18 +76,35 @@ class Shift_search {
         alphas_(std::move(alphas)),
         preferred_(preferred),
         radius_(radius),
-        slack_(2 * radius * Safe_function::sample_step_degrees() * degree) {}
+        slack_(2 * radius * Safe_function::sample_step_degrees() * degree),
+        memo_(alphas_.size()) {}
 
   double slack() const { return slack_; }
 
   // F_safe of orientation j at the shift, directly (memoised: the searches
   // come back to the same shifts).
   double value(std::size_t j, double shift) const {
-    const auto key = std::make_pair(j, shift);
-    const auto found = memo_.find(key);
-    if (found != memo_.end()) return found->second;
+    auto& known = memo_[j];
+    const auto found = known.find(shift);
+    if (found != known.end()) return found->second;
     ++evaluations_;
-    return memo_[key] = safe_(alphas_[j] + shift);
+    return known[shift] = safe_(alphas_[j] + shift);
+  }
+
+  // An upper bound on F_safe of orientation j at the shift from its values
+  // at the nearest shifts evaluated on either side (the Lipschitz bound, with
+  // room for rounding); infinity before any. The searches close in on a few
+  // shifts, where it is far tighter than the table's.
+  double known_bound(std::size_t j, double shift) const {
+    const auto& known = memo_[j];
+    double bound = INFINITY;
+    auto after = known.lower_bound(shift);
+    if (after != known.end()) bound = after->second + 2 * radius_ * (after->first - shift) * degree;
+    if (after != known.begin()) {
+      --after;
+      bound = std::min(bound, after->second + 2 * radius_ * (shift - after->first) * degree);
+    }
+    return bound + rounding_room * radius_;
   }
   std::size_t evaluations() const { return evaluations_; }
 
@@ -103,6 +122,9 @@ class Shift_search {
         v.exact = false;
         break;
       }
+      // Skipping one that cannot be the strongest changes neither the
+      // strongest found so far nor, so, where the loop stops.
+      if (known_bound(j, shift) < v.strongest_other) continue;
       v.strongest_other = std::max(v.strongest_other, value(j, shift));
     }
     return v;
@@ -242,7 +264,7 @@ class Shift_search {
   std::size_t preferred_;
   double radius_;
   double slack_;
-  mutable std::map<std::pair<std::size_t, double>, double> memo_;
+  mutable std::vector<std::map<double, double>> memo_;  // per orientation: shift -> F_safe
   mutable std::size_t evaluations_ = 0;
 };
 

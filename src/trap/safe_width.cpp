@@ -29,7 +29,7 @@ struct Corner {
 // for x = L in [low, high], q < 0 < p.
 struct Curve {
   double low = 0, ahead_at_low = 0;  // (La, Ra)
-  double high = 0;                   // Lb
+  double high = 0, ahead_at_high = 0;  // (Lb, Rb)
   double p = 0, q = 0;
   std::size_t cone = 0;
   bool saturated = false;  // the sweep is past its low end
@@ -72,6 +72,7 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
       curve.low = rising ? behind_low : behind_high;
       curve.high = rising ? behind_high : behind_low;
       curve.ahead_at_low = rising ? ahead_low : ahead_high;
+      curve.ahead_at_high = rising ? ahead_high : ahead_low;
       if (curve.high > curve.low && curve.p > 0) {
         out.curves.push_back(curve);
         return;
@@ -81,6 +82,42 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
   out.corners.push_back({std::max(behind_low, behind_high), std::max(ahead_low, ahead_high), index});
 }
 
+// The chords found so far that no other found reaches beyond both ways, in
+// order of rear reach (so in reverse order of front reach): a staircase.
+class Staircase {
+ public:
+  void clear() { steps_.clear(); }
+
+  // Whether a chord found reaches strictly farther than (behind, ahead) both
+  // ways. Of the steps beyond `behind`, the first reaches farthest ahead.
+  bool outreaches(double behind, double ahead) const {
+    const auto beyond = std::upper_bound(steps_.begin(), steps_.end(), behind,
+                                         [](double b, const Step& step) { return b < step.behind; });
+    return beyond != steps_.end() && beyond->ahead > ahead;
+  }
+
+  void add(double behind, double ahead) {
+    auto at = std::lower_bound(steps_.begin(), steps_.end(), behind,
+                               [](const Step& step, double b) { return step.behind < b; });
+    if (at != steps_.end() && at->ahead >= ahead) return;  // reached already
+    if (at != steps_.end() && at->behind == behind) at = steps_.erase(at);
+    auto first = at;  // the steps just before that it reaches beyond
+    while (first != steps_.begin() && std::prev(first)->ahead <= ahead) --first;
+    at = steps_.erase(first, at);
+    steps_.insert(at, {behind, ahead});
+  }
+
+ private:
+  struct Step {
+    double behind, ahead;
+  };
+  std::vector<Step> steps_;  // behind ascending, ahead descending
+};
+
+// Bounds on chords compared with the staircase are widened by this (relative)
+// so that rounding in a cosine never lets them pass for outreached.
+constexpr double bound_room = 1 + 1e-12;
+
 // The chords of the cones that can matter. The chord through C along the
 // track reaches `level` = min(its two reaches) both ways; a cone whose every
 // chord stays shorter than that along the track, both ways (its farthest end
@@ -88,16 +125,37 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
 // it and never sets h. Walking out from the track's direction both ways,
 // that cosine only falls, so the walk stops where even the part's farthest
 // reach would fall short: on most parts well before the half turn.
-void reaches_at(const std::vector<Support_cone>& cones, double farthest, double alpha, bool skip_far_cones,
+// With `skip_outreached`, a cone, or a run of them not yet walked over, is
+// passed over where a chord already found reaches farther both ways than
+// the run's farthest ends times that cosine: it never sets h either. The
+// walk starts where the chords are longest, so most runs go that way.
+void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts, Staircase& staircase,
                 Reaches& out) {
   out.corners.clear();
   out.curves.clear();
+  const auto& cones = index.cones;
   const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
   const std::size_t count = cones.size();
-  if (!skip_far_cones) {
+  if (!shortcuts.skip_far_cones) {
     for (std::size_t k = 0; k < count; ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
     return;
   }
+  const double farthest = index.farthest;
+  staircase.clear();
+  const auto add = [&](std::size_t k) {
+    const std::size_t corners = out.corners.size(), curves = out.curves.size();
+    add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    if (!shortcuts.skip_outreached_cones) return;
+    for (std::size_t i = corners; i < out.corners.size(); ++i) staircase.add(out.corners[i].behind, out.corners[i].ahead);
+    for (std::size_t i = curves; i < out.curves.size(); ++i) {
+      staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
+      staircase.add(out.curves[i].high, out.curves[i].ahead_at_high);
+    }
+  };
+  const auto outreached = [&](double behind, double ahead, double nearest) {
+    return shortcuts.skip_outreached_cones &&
+           staircase.outreaches(behind * nearest * bound_room, ahead * nearest * bound_room);
+  };
   const std::size_t axis = interval_at(cones, -alpha);
   const Support_cone& on_axis = cones[axis];
   // (Never above the cone's farthest end, the bound the walk compares it
@@ -111,18 +169,42 @@ void reaches_at(const std::vector<Support_cone>& cones, double farthest, double 
   // has cosine `nearest`; adds its chords when they can matter.
   auto visit = [&](std::size_t k, double nearest) {
     if (!(nearest > 0) || farthest * nearest < level) return false;
-    if (cones[k].farthest * nearest >= level) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    const Support_cone& cone = cones[k];
+    if (cone.farthest * nearest >= level &&
+        !outreached(std::max(cone.behind_at_begin, cone.behind_at_end), std::max(cone.ahead_at_begin, cone.ahead_at_end),
+                    nearest))
+      add(k);
     return true;
   };
-  add_chords(on_axis, axis, cos_alpha, sin_alpha, out);
+  // The run that cone k begins (walking ahead) or ends (walking back), if
+  // it is narrow enough for the cosine to fall throughout it and holds
+  // `unwalked` cones or fewer; else null.
+  auto run_from = [&](std::size_t k, bool ahead, std::size_t unwalked) -> const Cone_index::Run* {
+    const Cone_index::Run& run = index.runs[k / Cone_index::run_length];
+    if ((ahead ? run.first : run.last) != k || !run.narrow || run.last - run.first + 1 > unwalked) return nullptr;
+    return &run;
+  };
+  add(axis);
   std::size_t ahead_steps = 1;
   for (; ahead_steps < count; ++ahead_steps) {
     const std::size_t k = (axis + ahead_steps) % count;
-    if (!visit(k, along_track(cones[k].begin_direction))) break;
+    const double nearest = along_track(cones[k].begin_direction);
+    const Cone_index::Run* run = run_from(k, true, count - ahead_steps);
+    if (run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest)) {
+      ahead_steps += run->last - run->first;
+      continue;
+    }
+    if (!visit(k, nearest)) break;
   }
   for (std::size_t step = 1; step + ahead_steps < count; ++step) {
     const std::size_t k = (axis + count - step) % count;
-    if (!visit(k, along_track(cones[k].end_direction))) break;
+    const double nearest = along_track(cones[k].end_direction);
+    const Cone_index::Run* run = run_from(k, false, count - ahead_steps - step);
+    if (run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest)) {
+      step += run->last - run->first;
+      continue;
+    }
+    if (!visit(k, nearest)) break;
   }
 }
 
@@ -178,6 +260,7 @@ struct Event {
 };
 
 struct Workspace {
+  Staircase staircase;
   Reaches reaches;
   std::vector<double> beyond;
   std::vector<Event> events;
@@ -200,8 +283,22 @@ struct Best {
 
 }  // namespace
 
-Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha,
-                      const Evaluation_shortcuts& shortcuts) {
+Cone_index::Cone_index(std::vector<Support_cone> all) : cones(std::move(all)) {
+  for (const auto& cone : cones) farthest = std::max(farthest, cone.farthest);
+  for (std::size_t first = 0; first < cones.size(); first += run_length) {
+    Run run;
+    run.first = first;
+    run.last = std::min(first + run_length, cones.size()) - 1;
+    for (std::size_t k = first; k <= run.last; ++k) {
+      run.ahead = std::max({run.ahead, cones[k].ahead_at_begin, cones[k].ahead_at_end});
+      run.behind = std::max({run.behind, cones[k].behind_at_begin, cones[k].behind_at_end});
+    }
+    run.narrow = cones[run.last].end - cones[run.first].begin < 0.5 * pi;
+    runs.push_back(run);
+  }
+}
+
+Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts) {
   // One reduction for the rotation and the search for the cone on the
   // track's direction, so that the two agree for any alpha.
   alpha = std::remainder(alpha, two_pi);
@@ -211,7 +308,7 @@ Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, d
   // a few MB at 10^5 vertices, for the thread's life.
   thread_local Workspace workspace;
   Reaches& reaches = workspace.reaches;
-  reaches_at(cones, farthest, alpha, shortcuts.skip_far_cones, reaches);
+  reaches_at(index, alpha, shortcuts, workspace.staircase, reaches);
   if (shortcuts.drop_dominated) drop_dominated(reaches, workspace.beyond);
   auto& corners = reaches.corners;
   auto& curves = reaches.curves;

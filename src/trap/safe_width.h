@@ -35,19 +35,37 @@ struct Safe_width {
   std::size_t ahead_cone = 0;   // the cone whose front reach sets h(x) (fall_backward: unused)
 };
 
-// The two ways an evaluation avoids the chords that cannot set h; both
-// change no value (tests turn them off to check that).
+// The ways an evaluation avoids the chords that cannot set h; none changes
+// a value (tests turn them off to check that).
 struct Evaluation_shortcuts {
-  bool skip_far_cones = true;  // cones turned too far from the track's direction
-  bool drop_dominated = true;  // chords another reaches beyond both ways, before the sort
+  bool skip_far_cones = true;       // cones turned too far from the track's direction
+  bool skip_outreached_cones = true;  // cones (and runs of them) that a chord already found reaches beyond
+  bool drop_dominated = true;       // chords another reaches beyond both ways, before the sort
+};
+
+// The support cones, as support_cones() makes them (in order of direction,
+// one full turn), with the bounds that let an evaluation pass over most of
+// them: the farthest end of any cone (what a cone far from the track's
+// direction can reach) and, per run of consecutive cones, the farthest ends
+// ahead and behind.
+struct Cone_index {
+  struct Run {
+    std::size_t first = 0, last = 0;  // cones first..last
+    double ahead = 0, behind = 0;     // the farthest ahead and behind end of their chords
+    bool narrow = false;              // spans less than a quarter turn
+  };
+  static constexpr std::size_t run_length = 32;
+
+  Cone_index() = default;
+  explicit Cone_index(std::vector<Support_cone> cones);
+
+  std::vector<Support_cone> cones;
+  double farthest = 0;
+  std::vector<Run> runs;  // runs[k] holds cones k * run_length ...
 };
 
 // alpha in radians (any finite value): the rotation from the part frame to
-// the track frame. `cones` as support_cones() makes them (in order of
-// direction, one full turn); `farthest` the largest Support_cone::farthest
-// among them, which bounds what a cone far from the track's direction can
-// reach.
-Safe_width safe_width(const std::vector<Support_cone>& cones, double farthest, double alpha,
-                      const Evaluation_shortcuts& shortcuts = {});
+// the track frame.
+Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts = {});
 
 }  // namespace partfeed::trap_detail

@@ -57,17 +57,14 @@ TEST_CASE("the chords F_safe skips or drops change no value", "[trap][property]"
   std::vector<Part> parts;
   for (std::size_t i = 0; i < 240; ++i) parts.push_back(trap_test_part(seed + 2, i).part);
   trap_detail::Evaluation_shortcuts none;
-  none.skip_far_cones = none.drop_dominated = false;
+  none.skip_far_cones = none.skip_outreached_cones = none.drop_dominated = false;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    const auto cones = trap_detail::support_cones(trap_detail::build_star_hull(parts[i]));
-    double farthest = 0;
-    for (const auto& cone : cones) farthest = std::max(farthest, cone.farthest);
+    const trap_detail::Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(parts[i])));
     Rng rng(seed + 2000 + i);
     for (int k = 0; k < 40; ++k) {
       const double alpha = 2 * M_PI * uniform_unit(rng);
       INFO("part " << i << " at alpha " << alpha / degree);
-      CHECK(trap_detail::safe_width(cones, farthest, alpha).width ==
-            trap_detail::safe_width(cones, farthest, alpha, none).width);
+      CHECK(trap_detail::safe_width(cones, alpha).width == trap_detail::safe_width(cones, alpha, none).width);
     }
   }
 }

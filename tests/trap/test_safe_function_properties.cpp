@@ -49,8 +49,9 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
 
 TEST_CASE("the chords F_safe skips or drops change no value", "[trap][property]") {
   // The evaluation skips the cones that the chord along the track dominates
-  // and drops dominated chords before its sweep; with both shortcuts off it
-  // adds every cone's chords and sorts them all. Both must give the same
+  // and those (one by one and in runs) that a chord already found reaches
+  // beyond, and drops dominated chords before its sweep; with the shortcuts
+  // off it adds every cone's chords and sorts them all. Both must give the same
   // value, to the bit: those chords never set h. (Not on parts whose
   // reaches doubles cannot resolve, such as the fuzz finding 10^31 long and
   // 10 wide, which trap design refuses: there both values are rounding.)

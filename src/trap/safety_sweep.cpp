@@ -28,6 +28,7 @@ constexpr double refinement_min_width = 1e-11;      // radians
 constexpr double critical_placement_offset = 1e-9;  // of the part's size: passes_trap's placements beyond each L
 constexpr int max_resolution = 10'000'000;
 constexpr int screen_stride = 25;                  // passes_trap screens every 25th evenly spaced placement
+constexpr std::size_t screen_size_limit = 32;      // placements few enough to count one by one
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1]; }
@@ -418,18 +419,33 @@ class Sorted_lookup {
   std::vector<std::size_t> begins_;  // begins_[s]: the first index whose value lies in slice s or later
 };
 
-// For each of the ascending placements ts (C that far past the near cut line), the largest R over the pairs
-// with L >= ts[i] - tolerance, -infinity where there is none: a pair serves the placements up to the last
-// ts[i] <= L + tolerance. Pairs with L < 0 (no corner) serve none.
+// For each of the ascending placements ts (C that far past the near cut line) of a cut `width` wide, the
+// largest R over the pairs with L >= ts[i] - tolerance, -infinity where there is none: a pair serves the
+// placements up to the last ts[i] <= L + tolerance. Pairs with L < 0 (no corner) serve none. passes_trap
+// only asks whether best[i] >= width - ts[i] - tolerance, so pairs too short to pass that test at any
+// placement they serve, L + R < width - 2 tolerance (with room for rounding), are left out: the answers
+// are the same, and on a part that falls most pairs are such.
 std::vector<double> best_reach_per_placement(const std::vector<Pair>& pairs, const std::vector<double>& ts,
-                                             double tolerance) {
+                                             double width, double tolerance) {
   std::vector<double> best(ts.size(), -infinity);
   if (ts.empty()) return best;
-  const Sorted_lookup placement_lookup(ts);
-  for (const Pair& p : pairs) {
-    if (p[0] < 0.0) continue;
-    const std::size_t served = placement_lookup.upper_bound(p[0] + tolerance);
-    if (served > 0) best[served - 1] = std::max(best[served - 1], p[1]);
+  const double shortest_useful = (width - 2 * tolerance) * (1 - 1e-12);
+  const auto fill = [&](const auto& served) {  // served(x): the number of ts <= x
+    for (const Pair& p : pairs) {
+      if (p[0] < 0.0 || p[0] + p[1] < shortest_useful) continue;
+      const std::size_t count = served(p[0] + tolerance);
+      if (count > 0) best[count - 1] = std::max(best[count - 1], p[1]);
+    }
+  };
+  if (ts.size() <= screen_size_limit) {  // the screen's few placements: counted without branches
+    fill([&](double x) {
+      std::size_t count = 0;
+      for (double t : ts) count += t <= x;
+      return count;
+    });
+  } else {
+    const Sorted_lookup placement_lookup(ts);
+    fill([&](double x) { return placement_lookup.upper_bound(x); });
   }
   for (std::size_t i = ts.size() - 1; i-- > 0;) best[i] = std::max(best[i], best[i + 1]);
   return best;
@@ -866,8 +882,8 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   frame_pairs(m, samples, corners);
   {
     // Unsafe at a screened placement: no sampled segment is active, nor could one between samples be.
-    const std::vector<double> screen_sample = best_reach_per_placement(samples, screen, tolerance);
-    const std::vector<double> screen_corner = best_reach_per_placement(corners, screen, tolerance);
+    const std::vector<double> screen_sample = best_reach_per_placement(samples, screen, width, tolerance);
+    const std::vector<double> screen_corner = best_reach_per_placement(corners, screen, width, tolerance);
     for (std::size_t i = 0; i < screen.size(); ++i) {
       const double need_ahead = width - screen[i];
       if (screen_sample[i] < need_ahead - tolerance && screen_corner[i] < need_ahead - tolerance) return false;
@@ -890,8 +906,8 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   const std::size_t positions = ts.size();
-  const std::vector<double> best_sample = best_reach_per_placement(samples, ts, tolerance);
-  const std::vector<double> best_corner = best_reach_per_placement(corners, ts, tolerance);
+  const std::vector<double> best_sample = best_reach_per_placement(samples, ts, width, tolerance);
+  const std::vector<double> best_corner = best_reach_per_placement(corners, ts, width, tolerance);
   const std::size_t count = lines_.size();
 
   struct Point {

@@ -36,19 +36,21 @@ Star_hull build_star_hull(const Part& part) {
 
   // Event directions: the distinct directions of the vertices from C, in
   // counter-clockwise order from +x. The farthest edge can only change there.
+  // (Each direction made once: the sort compares them n log n times.)
   std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < n; ++i)
-    if (from_c[i] != CGAL::NULL_VECTOR) order.push_back(i);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return exact::Kernel_direction(from_c[a]) < exact::Kernel_direction(from_c[b]);
-  });
+  std::vector<exact::Kernel_direction> direction(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (from_c[i] == CGAL::NULL_VECTOR) continue;
+    order.push_back(i);
+    direction[i] = exact::Kernel_direction(from_c[i]);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return direction[a] < direction[b]; });
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::size_t> event_of(n, none);
   std::vector<exact::Vector> event_vector;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
-    if (event_vector.empty() || exact::Kernel_direction(event_vector.back()) != exact::Kernel_direction(from_c[i]))
-      event_vector.push_back(from_c[i]);
+    if (event_vector.empty() || direction[order[k - 1]] != direction[i]) event_vector.push_back(from_c[i]);
     event_of[i] = event_vector.size() - 1;
   }
   const std::size_t events = event_vector.size();

@@ -90,10 +90,15 @@ class Staircase {
 
   // Whether a chord found reaches strictly farther than (behind, ahead) both
   // ways. Of the steps beyond `behind`, the first reaches farthest ahead.
+  // The step that answered last is tried first: neighbouring cones are
+  // mostly outreached by the same chord.
   bool outreaches(double behind, double ahead) const {
+    if (last_ < steps_.size() && steps_[last_].behind > behind && steps_[last_].ahead > ahead) return true;
     const auto beyond = std::upper_bound(steps_.begin(), steps_.end(), behind,
                                          [](double b, const Step& step) { return b < step.behind; });
-    return beyond != steps_.end() && beyond->ahead > ahead;
+    if (beyond == steps_.end() || !(beyond->ahead > ahead)) return false;
+    last_ = static_cast<std::size_t>(beyond - steps_.begin());
+    return true;
   }
 
   void add(double behind, double ahead) {
@@ -112,6 +117,7 @@ class Staircase {
     double behind, ahead;
   };
   std::vector<Step> steps_;  // behind ascending, ahead descending
+  mutable std::size_t last_ = 0;
 };
 
 // Bounds on chords compared with the staircase are widened by this (relative)

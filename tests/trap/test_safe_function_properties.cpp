@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "partfeed/safe_function.h"
@@ -47,6 +48,23 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
   }
 }
 
+namespace {
+
+// F_safe at `alphas` random orientations with every shortcut on and with
+// all of them off: the same value, to the bit.
+void expect_shortcuts_change_nothing(const Part& part, Rng& rng, int alphas, const std::string& name) {
+  trap_detail::Evaluation_shortcuts none;
+  none.skip_far_cones = none.skip_outreached_cones = none.drop_dominated = false;
+  const trap_detail::Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(part)));
+  for (int k = 0; k < alphas; ++k) {
+    const double alpha = 2 * M_PI * uniform_unit(rng);
+    INFO(name << " (" << cones.cones.size() << " cones) at alpha " << alpha / degree);
+    CHECK(trap_detail::safe_width(cones, alpha).width == trap_detail::safe_width(cones, alpha, none).width);
+  }
+}
+
+}  // namespace
+
 TEST_CASE("the chords F_safe skips or drops change no value", "[trap][property]") {
   // The evaluation skips the cones that the chord along the track dominates
   // and those (one by one and in runs) that a chord already found reaches
@@ -55,18 +73,21 @@ TEST_CASE("the chords F_safe skips or drops change no value", "[trap][property]"
   // value, to the bit: those chords never set h. (Not on parts whose
   // reaches doubles cannot resolve, such as the fuzz finding 10^31 long and
   // 10 wide, which trap design refuses: there both values are rounding.)
-  std::vector<Part> parts;
-  for (std::size_t i = 0; i < 240; ++i) parts.push_back(trap_test_part(seed + 2, i).part);
-  trap_detail::Evaluation_shortcuts none;
-  none.skip_far_cones = none.skip_outreached_cones = none.drop_dominated = false;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const trap_detail::Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(parts[i])));
+  for (std::size_t i = 0; i < 240; ++i) {
     Rng rng(seed + 2000 + i);
-    for (int k = 0; k < 40; ++k) {
-      const double alpha = 2 * M_PI * uniform_unit(rng);
-      INFO("part " << i << " at alpha " << alpha / degree);
-      CHECK(trap_detail::safe_width(cones, alpha).width == trap_detail::safe_width(cones, alpha, none).width);
-    }
+    expect_shortcuts_change_nothing(trap_test_part(seed + 2, i).part, rng, 40, "part " + std::to_string(i));
+  }
+}
+
+TEST_CASE("runs of cones wider than a quarter turn are walked cone by cone", "[trap][property]") {
+  // With 33 to 64 cones, a run of 32 can span most of a turn, and the cosine
+  // of its first cone no longer bounds the others': such a run must not be
+  // passed over as a whole. Star-shaped parts of 14 to 27 vertices have
+  // such runs (taking every run for narrow fails 104 of these checks).
+  for (std::size_t i = 0; i < 600; ++i) {
+    Rng rng(seed + 3000 + i);
+    const Part part(random_star_polygon(rng, 14 + uniform_below(rng, 14)));
+    expect_shortcuts_change_nothing(part, rng, 100, "star part " + std::to_string(i));
   }
 }
 

@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   for (const char* shape : {"ellipse", "star"}) {
     if (!only_shape.empty() && only_shape != shape) continue;
     for (std::size_t n : sizes) {
-      const int repetitions = quick ? 1 : n <= 1000 ? 5 : n <= 10000 ? 3 : 1;
+      const int repetitions = quick ? 1 : n <= 1000 ? 5 : 3;
       rows.push_back(time_part(std::string(shape) == "ellipse" ? bench::ellipse(n) : bench::star(n), repetitions,
                                n <= max_design_size));
       std::cerr << "bench_trap: " << shape << " " << n << " done\n";
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   out << "- Compiler: " << bench::compiler() << "; build type " << PARTFEED_BUILD_TYPE << "\n";
   out << "- Date: " << bench::utc_date() << "\n";
   out << "- Command: `" << command << "`\n";
-  out << (quick ? "- One run of each (--quick)" : "- Median of 5 runs up to 10^3 vertices, 3 at 10^4, 1 at 10^5")
+  out << (quick ? "- One run of each (--quick)" : "- Median of 5 runs up to 10^3 vertices, 3 above")
       << "; wall-clock milliseconds.\n";
   if (totals.machine_was_busy())
     out << "- **Busy machine**: the timed runs took " << static_cast<int>(totals.excess_percent())

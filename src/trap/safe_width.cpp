@@ -29,7 +29,7 @@ struct Corner {
 // for x = L in [low, high], q < 0 < p.
 struct Curve {
   double low = 0, ahead_at_low = 0;  // (La, Ra)
-  double high = 0, ahead_at_high = 0;  // (Lb, Rb)
+  double high = 0;                   // Lb
   double p = 0, q = 0;
   std::size_t cone = 0;
   bool saturated = false;  // the sweep is past its low end
@@ -72,7 +72,6 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
       curve.low = rising ? behind_low : behind_high;
       curve.high = rising ? behind_high : behind_low;
       curve.ahead_at_low = rising ? ahead_low : ahead_high;
-      curve.ahead_at_high = rising ? ahead_high : ahead_low;
       if (curve.high > curve.low && curve.p > 0) {
         out.curves.push_back(curve);
         return;
@@ -153,10 +152,10 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
     add_chords(cones[k], k, cos_alpha, sin_alpha, out);
     if (!shortcuts.skip_outreached_cones) return;
     for (std::size_t i = corners; i < out.corners.size(); ++i) staircase.add(out.corners[i].behind, out.corners[i].ahead);
-    for (std::size_t i = curves; i < out.curves.size(); ++i) {
-      staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
-      staircase.add(out.curves[i].high, out.curves[i].ahead_at_high);
-    }
+    // (A curve enters by its low end only, the chord drop_dominated trusts
+    // too: along it the sweep evaluates R = x / (p x + q), whose rounding
+    // at the high end can exceed that of the products.)
+    for (std::size_t i = curves; i < out.curves.size(); ++i) staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
   };
   const auto outreached = [&](double behind, double ahead, double nearest) {
     return shortcuts.skip_outreached_cones &&

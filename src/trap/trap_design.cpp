@@ -13,6 +13,7 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,7 +78,8 @@ class Shift_search {
         preferred_(preferred),
         radius_(radius),
         slack_(2 * radius * Safe_function::sample_step_degrees() * degree),
-        memo_(alphas_.size()) {}
+        memo_(alphas_.size()),
+        asked_(alphas_.size()) {}
 
   double slack() const { return slack_; }
 
@@ -87,9 +89,14 @@ class Shift_search {
     auto& known = memo_[j];
     const auto found = known.find(shift);
     if (found != known.end()) return found->second;
-    ++evaluations_;
+    ask(j, shift);
     return known[shift] = safe_(alphas_[j] + shift);
   }
+
+  // The values the search has asked for, each counted once whether it was
+  // evaluated or settled by known_bound: the budget, and so the design, do
+  // not depend on which of the two answered.
+  std::size_t evaluations() const { return evaluations_; }
 
   // An upper bound on F_safe of orientation j at the shift from its values
   // at the nearest shifts evaluated on either side (the Lipschitz bound, with
@@ -106,7 +113,6 @@ class Shift_search {
     }
     return bound + rounding_room * radius_;
   }
-  std::size_t evaluations() const { return evaluations_; }
 
   // The lead at the shift against every other orientation, by branch and
   // bound: in order of their tabled safe widths, stopping once no other can
@@ -124,7 +130,10 @@ class Shift_search {
       }
       // Skipping one that cannot be the strongest changes neither the
       // strongest found so far nor, so, where the loop stops.
-      if (known_bound(j, shift) < v.strongest_other) continue;
+      if (known_bound(j, shift) < v.strongest_other) {
+        ask(j, shift);
+        continue;
+      }
       v.strongest_other = std::max(v.strongest_other, value(j, shift));
     }
     return v;
@@ -264,7 +273,12 @@ class Shift_search {
   std::size_t preferred_;
   double radius_;
   double slack_;
+  void ask(std::size_t j, double shift) const {
+    if (asked_[j].insert(shift).second) ++evaluations_;
+  }
+
   mutable std::vector<std::map<double, double>> memo_;  // per orientation: shift -> F_safe
+  mutable std::vector<std::set<double>> asked_;         // per orientation: every shift asked for
   mutable std::size_t evaluations_ = 0;
 };
 

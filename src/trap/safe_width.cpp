@@ -130,7 +130,7 @@ constexpr double bound_room = 1 + 1e-12;
 // it and never sets h. Walking out from the track's direction both ways,
 // that cosine only falls, so the walk stops where even the part's farthest
 // reach would fall short: on most parts well before the half turn.
-// With `skip_outreached`, a cone, or a run of them not yet walked over, is
+// With `skip_outreached_cones`, a cone, or a run of them not yet walked over, is
 // passed over where a chord already found reaches farther both ways than
 // the run's farthest ends times that cosine: it never sets h either. The
 // walk starts where the chords are longest, so most runs go that way.
@@ -189,13 +189,17 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
     if ((ahead ? run.first : run.last) != k || !run.narrow || run.last - run.first + 1 > unwalked) return nullptr;
     return &run;
   };
+  // Whether the walk passes over that run as a whole (where it would go on).
+  auto passes_over = [&](const Cone_index::Run* run, double nearest) {
+    return run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest);
+  };
   add(axis);
   std::size_t ahead_steps = 1;
   for (; ahead_steps < count; ++ahead_steps) {
     const std::size_t k = (axis + ahead_steps) % count;
     const double nearest = along_track(cones[k].begin_direction);
     const Cone_index::Run* run = run_from(k, true, count - ahead_steps);
-    if (run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest)) {
+    if (passes_over(run, nearest)) {
       ahead_steps += run->last - run->first;
       continue;
     }
@@ -205,7 +209,7 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
     const std::size_t k = (axis + count - step) % count;
     const double nearest = along_track(cones[k].end_direction);
     const Cone_index::Run* run = run_from(k, false, count - ahead_steps - step);
-    if (run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest)) {
+    if (passes_over(run, nearest)) {
       step += run->last - run->first;
       continue;
     }

@@ -38,9 +38,9 @@ struct Safe_width {
 // The ways an evaluation avoids the chords that cannot set h; none changes
 // a value (tests turn them off to check that).
 struct Evaluation_shortcuts {
-  bool skip_far_cones = true;       // cones turned too far from the track's direction
+  bool skip_far_cones = true;         // cones turned too far from the track's direction
   bool skip_outreached_cones = true;  // cones (and runs of them) that a chord already found reaches beyond
-  bool drop_dominated = true;       // chords another reaches beyond both ways, before the sort
+  bool drop_dominated = true;         // chords another reaches beyond both ways, before the sort
 };
 
 // The support cones, as support_cones() makes them (in order of direction,

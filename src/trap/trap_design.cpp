@@ -98,22 +98,6 @@ class Shift_search {
   // not depend on which of the two answered.
   std::size_t evaluations() const { return evaluations_; }
 
-  // An upper bound on F_safe of orientation j at the shift from its values
-  // at the nearest shifts evaluated on either side (the Lipschitz bound, with
-  // room for rounding); infinity before any. The searches close in on a few
-  // shifts, where it is far tighter than the table's.
-  double known_bound(std::size_t j, double shift) const {
-    const auto& known = memo_[j];
-    double bound = INFINITY;
-    auto after = known.lower_bound(shift);
-    if (after != known.end()) bound = after->second + 2 * radius_ * (after->first - shift) * degree;
-    if (after != known.begin()) {
-      --after;
-      bound = std::min(bound, after->second + 2 * radius_ * (shift - after->first) * degree);
-    }
-    return bound + rounding_room * radius_;
-  }
-
   // The lead at the shift against every other orientation, by branch and
   // bound: in order of their tabled safe widths, stopping once no other can
   // reach the strongest found (the table is within half the slack), or once
@@ -216,6 +200,22 @@ class Shift_search {
   }
 
  private:
+  // An upper bound on F_safe of orientation j at the shift from its values
+  // at the nearest shifts evaluated on either side (the Lipschitz bound, with
+  // room for rounding); infinity before any. The searches close in on a few
+  // shifts, where it is far tighter than the table's.
+  double known_bound(std::size_t j, double shift) const {
+    const auto& known = memo_[j];
+    double bound = INFINITY;
+    auto after = known.lower_bound(shift);
+    if (after != known.end()) bound = after->second + 2 * radius_ * (after->first - shift) * degree;
+    if (after != known.begin()) {
+      --after;
+      bound = std::min(bound, after->second + 2 * radius_ * (shift - after->first) * degree);
+    }
+    return bound + rounding_room * radius_;
+  }
+
   // [a, b] cannot be proved to feed as a whole: the end of the longest
   // prefix [a, c] that can, to within `range_end_precision`.
   double proved_prefix_end(double a, double b, double width) const {

@@ -577,26 +577,6 @@ class Cut_profile {
   std::vector<double> top_, bottom_;  // highest / lowest point of P on each cut line
 };
 
-// The convex hull of the points, counter-clockwise, without collinear points (Andrew's monotone chain).
-std::vector<Vec> convex_hull_of(std::vector<Vec> points) {
-  std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return points;
-  std::vector<Vec> hull(2 * points.size());
-  std::size_t k = 0;
-  const auto turns_left = [&](const Vec& a, const Vec& b, const Vec& c) { return cross(sub(b, a), sub(c, a)) > 0.0; };
-  for (const Vec& p : points) {  // lower chain
-    while (k >= 2 && !turns_left(hull[k - 2], hull[k - 1], p)) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
-    while (k >= lower && !turns_left(hull[k - 2], hull[k - 1], points[i])) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k - 1);  // the last point is the first
-  return hull;
-}
-
 }  // namespace
 
 // ---- Sweep_model: the radial function and the sampled lines, in the part frame -------------------
@@ -609,7 +589,6 @@ Sweep_model::Sweep_model(const Outline& outline, const Sweep_resolution& resolut
   scale_ = 0.0;
   std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i) scale_ = std::max(scale_, radius[i] = norm(vertices_[i]));
-  hull_ = convex_hull_of(vertices_);
 
   // Distinct vertex directions (every vertex other than C itself), ascending in (-pi, pi].
   std::vector<std::pair<double, int>> directions;
@@ -893,16 +872,6 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
         if (!hull_contains_c(profile.behind(cut(-t)), profile.ahead(cut(width - t)))) return false;
       return true;
     };
-    // First on the convex hull Q of the part, a superset of it: a placement at which C is outside the
-    // hull of Q's two sides is unsafe for the part itself (the whole test tests it too). On most parts
-    // that fall this settles the rejection without the part's own vertices.
-    if (hull_.size() >= 3) {
-      const Profile hull_profile(hull_, m, tolerance);
-      for (int k = 0; k <= placements; ++k) {
-        const double t = offset(k);
-        if (!hull_contains_c(hull_profile.behind(t), hull_profile.ahead(width - t))) return false;
-      }
-    }
     if (!all_safe(screen)) return false;
     std::vector<double> offsets;
     for (int k = 0; k <= placements; ++k) offsets.push_back(offset(k));

@@ -122,10 +122,7 @@
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
-//   passes_trap, physical, first tests the evenly spaced placements on the part's convex hull Q (built
-//     once, h vertices): P n {x <= -t} lies in Q n {x <= -t}, so where C is outside the hull of Q's two
-//     sides it is outside that of P's too, and the answer is false, in O(h log h + N log h).
-//   passes_trap, either rule, then screens every 25th evenly spaced placement (the same values, tested the
+//   passes_trap, either rule, first screens every 25th evenly spaced placement (the same values, tested the
 //     same way, without the sort and without bisection): an unsafe one there is the answer, false, in
 //     O(D + n) (support) or O(n) (physical); only a part that the screen finds safe everywhere (or in need
 //     of bisection) pays for the whole test. The verdicts are the whole test's.
@@ -238,7 +235,6 @@ class Sweep_model {
   std::vector<double> vertex_reach_;           // reach on each vertex direction
   std::vector<int> sector_edge_;               // farthest edge in sector (angles_[i], angles_[i + 1]), -1: none
   std::vector<Line> lines_;                    // sampled lines, by psi
-  std::vector<std::array<double, 2>> hull_;    // convex hull of the vertices, counter-clockwise
 };
 
 // Throws std::invalid_argument on a bad outline (fewer than 3 vertices, non-finite or all at the

@@ -33,7 +33,7 @@ bool same_bound(const Safe_bound& a, const Safe_bound& b) {
 
 struct Safe_function::Impl {
   trap_detail::Star_hull star_hull;
-  trap_detail::Cone_index cones;
+  trap_detail::Cone_index cone_index;
   std::vector<std::array<double, 2>> hull;  // Part::hull() in the part frame
   std::vector<Rational_point> exact_hull;    // Part::hull(), input coordinates
   std::vector<std::size_t> input_indices;
@@ -56,8 +56,9 @@ struct Safe_function::Impl {
   }
 
   Support_cone_edges cone_edges(std::size_t cone) const {
-    if (cone >= cones.cones.size()) return {};
-    return {edge_id(cones.cones[cone].ahead.edge), edge_id(cones.cones[cone].behind.edge)};
+    const auto& cones = cone_index.cones;
+    if (cone >= cones.size()) return {};
+    return {edge_id(cones[cone].ahead.edge), edge_id(cones[cone].behind.edge)};
   }
 
   static double radians(double alpha_degrees) {
@@ -67,7 +68,7 @@ struct Safe_function::Impl {
 
   Safe_value evaluate(double alpha_degrees) const {
     const double alpha = radians(alpha_degrees);
-    const trap_detail::Safe_width w = trap_detail::safe_width(cones, alpha);
+    const trap_detail::Safe_width w = trap_detail::safe_width(cone_index, alpha);
     Safe_value value;
     value.width = w.width;
     switch (w.kind) {
@@ -92,7 +93,7 @@ struct Safe_function::Impl {
     return value;
   }
 
-  double width(double alpha_degrees) const { return trap_detail::safe_width(cones, radians(alpha_degrees)).width; }
+  double width(double alpha_degrees) const { return trap_detail::safe_width(cone_index, radians(alpha_degrees)).width; }
 
   void build_samples() {
     samples.resize(sample_count);
@@ -168,7 +169,7 @@ struct Safe_function::Impl {
 
 Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>()) {
   impl_->star_hull = trap_detail::build_star_hull(part);
-  impl_->cones = trap_detail::Cone_index(trap_detail::support_cones(impl_->star_hull));
+  impl_->cone_index = trap_detail::Cone_index(trap_detail::support_cones(impl_->star_hull));
   impl_->hull = trap_detail::about_center_of_mass(part, part.hull());
   impl_->exact_hull = part.hull();
   impl_->input_indices = part.input_indices();
@@ -190,7 +191,7 @@ const std::vector<Safe_piece>& Safe_function::pieces() const {
 }
 
 std::size_t Safe_function::star_hull_size() const { return impl_->star_hull.pieces.size(); }
-std::size_t Safe_function::support_cone_count() const { return impl_->cones.cones.size(); }
+std::size_t Safe_function::support_cone_count() const { return impl_->cone_index.cones.size(); }
 std::vector<std::array<double, 2>> Safe_function::star_hull_outline() const {
   // Each piece's two ends; consecutive ends in one direction are joined by
   // the radial jump between them, and pieces with no boundary pass through C.

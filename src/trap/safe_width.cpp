@@ -119,6 +119,11 @@ class Staircase {
   mutable std::size_t last_ = 0;
 };
 
+// The farthest ends of a cone's chords ahead of and behind C (the distance
+// along an edge's line is convex in the angle: its largest is at an end).
+double farthest_ahead(const Support_cone& cone) { return std::max(cone.ahead_at_begin, cone.ahead_at_end); }
+double farthest_behind(const Support_cone& cone) { return std::max(cone.behind_at_begin, cone.behind_at_end); }
+
 // Bounds on chords compared with the staircase are widened by this (relative)
 // so that rounding in a cosine never lets them pass for outreached.
 constexpr double bound_room = 1 + 1e-12;
@@ -170,15 +175,14 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
   const double level = std::min({radial_distance(on_axis.ahead, -alpha), radial_distance(on_axis.behind, pi - alpha),
                                  on_axis.farthest});
   auto along_track = [&](const Support_cone::Unit& u) { return cos_alpha * u.x - sin_alpha * u.y; };
-  // Whether the walk goes on to cone k, whose direction nearest the track's
-  // has cosine `nearest`; adds its chords when they can matter.
+  // Whether the walk goes on to a cone whose direction nearest the track's
+  // has cosine `nearest`.
+  auto goes_on = [&](double nearest) { return nearest > 0 && farthest * nearest >= level; };
+  // Whether the walk goes on to cone k; adds its chords when they can matter.
   auto visit = [&](std::size_t k, double nearest) {
-    if (!(nearest > 0) || farthest * nearest < level) return false;
+    if (!goes_on(nearest)) return false;
     const Support_cone& cone = cones[k];
-    if (cone.farthest * nearest >= level &&
-        !outreached(std::max(cone.behind_at_begin, cone.behind_at_end), std::max(cone.ahead_at_begin, cone.ahead_at_end),
-                    nearest))
-      add(k);
+    if (cone.farthest * nearest >= level && !outreached(farthest_behind(cone), farthest_ahead(cone), nearest)) add(k);
     return true;
   };
   // The run that cone k begins (walking ahead) or ends (walking back), if
@@ -191,7 +195,7 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
   };
   // Whether the walk passes over that run as a whole (where it would go on).
   auto passes_over = [&](const Cone_index::Run* run, double nearest) {
-    return run && nearest > 0 && farthest * nearest >= level && outreached(run->behind, run->ahead, nearest);
+    return run && goes_on(nearest) && outreached(run->behind, run->ahead, nearest);
   };
   add(axis);
   std::size_t ahead_steps = 1;
@@ -299,8 +303,8 @@ Cone_index::Cone_index(std::vector<Support_cone> all) : cones(std::move(all)) {
     run.first = first;
     run.last = std::min(first + run_length, cones.size()) - 1;
     for (std::size_t k = first; k <= run.last; ++k) {
-      run.ahead = std::max({run.ahead, cones[k].ahead_at_begin, cones[k].ahead_at_end});
-      run.behind = std::max({run.behind, cones[k].behind_at_begin, cones[k].behind_at_end});
+      run.ahead = std::max(run.ahead, farthest_ahead(cones[k]));
+      run.behind = std::max(run.behind, farthest_behind(cones[k]));
     }
     run.narrow = cones[run.last].end - cones[run.first].begin < 0.5 * pi;
     runs.push_back(run);

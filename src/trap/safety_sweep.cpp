@@ -455,7 +455,8 @@ std::vector<double> best_reach_per_placement(const std::vector<Pair>& pairs, con
 // sorting the vertices: each vertex is filed under the nearest cut on its side, each edge into a segment tree
 // over the cuts it spans. O(n log Q) for Q cuts, then O(1) per side.
 class Cut_profile {
-  // lower_bound / upper_bound in the cuts, started from a linear estimate (the cuts are nearly evenly spaced).
+  // lower_bound / upper_bound in the cuts, started from a linear estimate (the cuts are nearly evenly spaced;
+  // Sorted_lookup, for unevenly spaced values, makes the physical test about 60% slower here).
   std::size_t estimate(double x) const {
     const double e = (x - cuts_.front()) * inverse_step_;
     return e <= 0.0 ? 0 : (e >= double(cuts_.size()) ? cuts_.size() : std::size_t(e));

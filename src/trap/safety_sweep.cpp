@@ -28,6 +28,7 @@ constexpr double refinement_min_width = 1e-11;      // radians
 constexpr double critical_placement_offset = 1e-9;  // of the part's size: passes_trap's placements beyond each L
 constexpr int max_resolution = 10'000'000;
 constexpr int screen_stride = 25;                  // passes_trap screens every 25th evenly spaced placement
+constexpr double extent_room = 1e-11;               // of the part's size: reaches' rounding beyond the extents
 constexpr std::size_t screen_size_limit = 32;      // placements few enough to count one by one
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
@@ -80,6 +81,14 @@ double edge_reach(const Vec& p, const Vec& q, const Vec& u) {
   if (denominator == 0.0) return std::max(0.0, std::max(dot(p, u), dot(q, u)));
   const double lambda = std::clamp(cross(p, u) / denominator, 0.0, 1.0);  // p + lambda d = s u
   return std::max(0.0, dot({p[0] + lambda * d[0], p[1] + lambda * d[1]}, u));
+}
+
+// The track frame's cut normal m = (sin phi, -cos phi), turned back into the part frame: the part frame's
+// points are turned by alpha, so <R(alpha) p, m> = <p, R(-alpha) m>.
+Vec cut_normal(double alpha_radians, double phi_radians) {
+  const Vec m_track{std::sin(phi_radians), -std::cos(phi_radians)};
+  const double ca = std::cos(alpha_radians), sa = std::sin(alpha_radians);
+  return {ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
 }
 
 // y of the segment pq at abscissa x (parameter clamped to the segment); p, q have distinct x.
@@ -582,8 +591,8 @@ class Cut_profile {
 
 // ---- Sweep_model: the radial function and the sampled lines, in the part frame -------------------
 
-Sweep_model::Sweep_model(const Outline& outline, const Sweep_resolution& resolution)
-    : vertices_(outline.vertices), resolution_(resolution) {
+Sweep_model::Sweep_model(const Outline& outline, const Sweep_resolution& resolution, const Sweep_shortcuts& shortcuts)
+    : vertices_(outline.vertices), resolution_(resolution), shortcuts_(shortcuts) {
   validate(outline);
   validate(resolution);
   const std::size_t n = vertices_.size();
@@ -834,22 +843,42 @@ Width_bounds Sweep_model::safe_width(double alpha_radians, Safety_rule rule) con
   return {std::max(0.0, raw.lower - tolerance), raw.upper + tolerance};
 }
 
+// At the first placement C is on the near cut line and the far one is `width` ahead of it, at the last the
+// reverse: a part shorter than that along m, ahead of C or behind it, falls there.
+bool Sweep_model::shorter_than_cut(const Vec& m, double width, Safety_rule rule) const {
+  double ahead = -infinity, behind = infinity;  // the largest and least <v, m>
+  for (const Vec& v : vertices_) {
+    const double x = dot(v, m);
+    ahead = std::max(ahead, x);
+    behind = std::min(behind, x);
+  }
+  // Physical rule: the whole test's own comparison (its profile's abscissae are these products, its cuts
+  // at -width and +width there). Support rule: no segment's reach exceeds the extent by more than rounding,
+  // and an active one must reach the width to within the tolerance.
+  if (rule == Safety_rule::physical) return width > ahead || -width < behind;
+  const double reach = width - relative_length_tolerance * scale_ - extent_room * scale_;
+  return reach > ahead || reach > -behind;
+}
+
+bool Sweep_model::shorter_than_cut(double alpha_radians, double phi_radians, double width, Safety_rule rule) const {
+  return shorter_than_cut(cut_normal(alpha_radians, phi_radians), width, rule);
+}
+
 bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double width, Safety_rule rule) const {
   if (!std::isfinite(alpha_radians)) throw std::invalid_argument("trap_check: alpha must be finite");
   if (!(phi_radians > 0.0 && phi_radians < pi)) throw std::invalid_argument("trap_check: phi must be in (0, pi)");
   if (!(width >= 0.0) || !std::isfinite(width)) throw std::invalid_argument("trap_check: width must be >= 0");
   if (width == 0.0) return true;
 
-  // The track frame: the cut lies between <p, m> = 0 and <p, m> = width, m = (sin phi, -cos phi); the part
-  // frame's points are turned by alpha, so <R(alpha) p, m> = <p, R(-alpha) m>: m is turned back instead.
-  const Vec m_track{std::sin(phi_radians), -std::cos(phi_radians)};
-  const double ca = std::cos(alpha_radians), sa = std::sin(alpha_radians);
-  const Vec m{ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
+  // The track frame: the cut lies between <p, m> = 0 and <p, m> = width (m in the part frame).
+  const Vec m = cut_normal(alpha_radians, phi_radians);
   const double tolerance = relative_length_tolerance * scale_;
   const int placements = resolution_.placements;
   // C steps along +x with <C, m> = offset(k); y does not matter. An end point is on the track behind iff it
   // lies at least offset behind C along m, ahead iff at least width - offset ahead.
   const auto offset = [&](int k) { return k == placements ? width : width * k / placements; };
+
+  if (shortcuts_.extents_first && shorter_than_cut(m, width, rule)) return false;
 
   // The screen: every screen_stride-th evenly spaced placement (the same values), tested first. A part that
   // falls mostly falls at one of them, and a rejection needs only one unsafe placement; the whole test runs

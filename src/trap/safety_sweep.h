@@ -122,7 +122,12 @@
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
-//   passes_trap, either rule, first screens every 25th evenly spaced placement (the same values, tested the
+//   passes_trap, either rule, first compares the width with the part's extents ahead of and behind C along
+//     m, O(n): wider than one, the part falls at the first or the last placement (C on the near cut line
+//     with no point beyond the far one, or the reverse), and the answer is false. (Physical rule: the
+//     whole test's own comparison, to the bit. Support rule: no segment's computed reach exceeds the
+//     extent by more than rounding, about 1e-15 of the part's size; the test leaves 1e-11.)
+//   passes_trap, either rule, then screens every 25th evenly spaced placement (the same values, tested the
 //     same way, without the sort and without bisection): an unsafe one there is the answer, false, in
 //     O(D + n) (support) or O(n) (physical); only a part that the screen finds safe everywhere (or in need
 //     of bisection) pays for the whole test. The verdicts are the whole test's.
@@ -198,15 +203,25 @@ struct Width_bounds {
 // once; every query below reuses them. The queries are const and thread-safe. Throws std::invalid_argument
 // on a bad outline (fewer than 3 vertices, non-finite or all at the origin) or resolution (directions < 4,
 // placements < 2, or above 10^7).
+// The ways passes_trap settles a verdict before its whole test; none changes one (tests turn them off to
+// check that).
+struct Sweep_shortcuts {
+  bool extents_first = true;  // a part too short along the cut normal for the width falls at once
+};
+
 class Sweep_model {
  public:
-  explicit Sweep_model(const Outline&, const Sweep_resolution& = {});
+  explicit Sweep_model(const Outline&, const Sweep_resolution& = {}, const Sweep_shortcuts& = {});
 
   // Bounds on the widest safe gap at orientation alpha (see above); throws for a non-finite alpha.
   Width_bounds safe_width(double alpha_radians, Safety_rule) const;
 
   // The direct test of sweep_passes_trap (see above and there).
   bool passes_trap(double alpha_radians, double phi_radians, double width, Safety_rule) const;
+
+  // Whether the part is shorter along the cut normal than `width`, ahead of C or behind it (to within the
+  // rule's rounding room, see "Cost"): passes_trap is then false at once.
+  bool shorter_than_cut(double alpha_radians, double phi_radians, double width, Safety_rule) const;
 
   // Distance from C to the farthest boundary point of P on the ray from C in part-frame direction theta,
   // 0 where the ray meets P nowhere (at a vertex direction: the larger one-sided limit).
@@ -226,9 +241,11 @@ class Sweep_model {
   double reach_from(double theta, const std::array<double, 2>& u, std::size_t& cursor) const;  // ascending theta
   void frame_pairs(const std::array<double, 2>& m, std::vector<std::array<double, 2>>& samples,
                    std::vector<std::array<double, 2>>& corners) const;
+  bool shorter_than_cut(const std::array<double, 2>& m, double width, Safety_rule) const;
 
   std::vector<std::array<double, 2>> vertices_;
   Sweep_resolution resolution_;
+  Sweep_shortcuts shortcuts_;
   double scale_ = 0.0;                         // largest distance of a vertex from C
   std::vector<double> angles_;                 // distinct vertex directions, ascending in (-pi, pi]
   std::vector<std::array<double, 2>> units_;   // their unit vectors

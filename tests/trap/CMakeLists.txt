@@ -3,6 +3,11 @@
 partfeed_add_test(test_safety_sweep SOURCES test_safety_sweep.cpp LIBRARIES partfeed_trap)
 target_include_directories(test_safety_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
+# passes_trap's extents shortcut against the whole test, where its rounding
+# room is thinnest.
+partfeed_add_test(test_extent_shortcut SOURCES test_extent_shortcut.cpp LIBRARIES partfeed_trap)
+target_include_directories(test_extent_shortcut PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # F_safe from the support cones against the sweep on seeded random parts,
 # convex and not; designs against brute force; the check against traps made
 # wrong on purpose.

@@ -175,7 +175,8 @@ double widest_gap_in_place(std::vector<Pair>& pairs) {
     // L); a pair whose R is matched in a higher bucket is dominated, and so is a pair with R = 0 -- neither
     // changes the down-closure's widest gap (pairs with R = 0 add only s = 0).
     const std::size_t buckets = pairs.size();
-    const auto bucket = [&](double l) { return std::min(buckets - 1, std::size_t(l / largest * double(buckets))); };
+    const double scale = double(buckets) / largest;  // (a product per pair, not a quotient: monotone all the same)
+    const auto bucket = [&](double l) { return std::min(buckets - 1, std::size_t(l * scale)); };
     std::vector<double> above(buckets, 0.0);  // max R per bucket, then max R over the buckets above
     for (const Pair& p : pairs) {
       double& r = above[bucket(p[0])];

@@ -469,7 +469,9 @@ class Cut_profile {
   // Sorted_lookup, for unevenly spaced values, makes the physical test about 60% slower here).
   std::size_t estimate(double x) const {
     const double e = (x - cuts_.front()) * inverse_step_;
-    return e <= 0.0 ? 0 : (e >= double(cuts_.size()) ? cuts_.size() : std::size_t(e));
+    // (NaN where the cuts are so close that the step's inverse overflows and x is on the first: start there.)
+    if (!(e > 0.0)) return 0;
+    return e >= double(cuts_.size()) ? cuts_.size() : std::size_t(e);
   }
   std::size_t first_at_least(double x) const {
     std::size_t j = estimate(x);
@@ -847,18 +849,19 @@ Width_bounds Sweep_model::safe_width(double alpha_radians, Safety_rule rule) con
 // At the first placement C is on the near cut line and the far one is `width` ahead of it, at the last the
 // reverse: a part shorter than that along m, ahead of C or behind it, falls there.
 bool Sweep_model::shorter_than_cut(const Vec& m, double width, Safety_rule rule) const {
-  double ahead = -infinity, behind = infinity;  // the largest and least <v, m>
+  double min_x = infinity, max_x = -infinity;  // of <v, m>
   for (const Vec& v : vertices_) {
     const double x = dot(v, m);
-    ahead = std::max(ahead, x);
-    behind = std::min(behind, x);
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
   }
   // Physical rule: the whole test's own comparison (its profile's abscissae are these products, its cuts
-  // at -width and +width there). Support rule: no segment's reach exceeds the extent by more than rounding,
-  // and an active one must reach the width to within the tolerance.
-  if (rule == Safety_rule::physical) return width > ahead || -width < behind;
+  // at -width and +width there). Support rule: no segment reaches beyond the extent by more than rounding
+  // (nor less than 0: reaches are clamped there, as where C lies outside the part's extent), and an active
+  // one must reach the width to within the tolerance.
+  if (rule == Safety_rule::physical) return width > max_x || -width < min_x;
   const double reach = width - relative_length_tolerance * scale_ - extent_room * scale_;
-  return reach > ahead || reach > -behind;
+  return reach > std::max(max_x, 0.0) || reach > std::max(-min_x, 0.0);
 }
 
 bool Sweep_model::shorter_than_cut(double alpha_radians, double phi_radians, double width, Safety_rule rule) const {

@@ -126,7 +126,9 @@
 //     m, O(n): wider than one, the part falls at the first or the last placement (C on the near cut line
 //     with no point beyond the far one, or the reverse), and the answer is false. (Physical rule: the
 //     whole test's own comparison, to the bit. Support rule: no segment's computed reach exceeds the
-//     extent by more than rounding, about 1e-15 of the part's size; the test leaves 1e-11.)
+//     extent, or 0 where the extent is negative, by more than rounding, measured below 1e-15 of the
+//     part's size; the test leaves the tolerance plus 1e-11. That holds while the sweep's own cross
+//     products stay finite, coordinates below about 1e154; beyond, the whole test errs too.)
 //   passes_trap, either rule, then screens every 25th evenly spaced placement (the same values, tested the
 //     same way, without the sort and without bisection): an unsafe one there is the answer, false, in
 //     O(D + n) (support) or O(n) (physical); only a part that the screen finds safe everywhere (or in need
@@ -219,8 +221,8 @@ class Sweep_model {
   // The direct test of sweep_passes_trap (see above and there).
   bool passes_trap(double alpha_radians, double phi_radians, double width, Safety_rule) const;
 
-  // Whether the part is shorter along the cut normal than `width`, ahead of C or behind it (to within the
-  // rule's rounding room, see "Cost"): passes_trap is then false at once.
+  // Whether the part is shorter along the cut normal than `width` > 0, ahead of C or behind it (to within
+  // the rule's rounding room, see "Cost"): passes_trap is then false at once. No argument checks.
   bool shorter_than_cut(double alpha_radians, double phi_radians, double width, Safety_rule) const;
 
   // Distance from C to the farthest boundary point of P on the ray from C in part-frame direction theta,

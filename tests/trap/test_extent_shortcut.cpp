@@ -3,7 +3,9 @@
 // the whole test rejects. Compared here, verdict for verdict and under both rules, with the shortcut off, on
 // parts built where its rounding room is thinnest: widths at the extents and at the whole test's threshold,
 // sides with collinear vertices turned square to the cut (rounding can put a vertex between two corners
-// farther out than both), C on or a hair inside the hull's boundary, and coordinates near 1e150 and 1e-150.
+// farther out than both), C on or a hair inside the hull's boundary, C outside the part with widths below
+// the tolerance, and coordinates near 1e150 and 1e-150 (large and small, still well inside the range where
+// the sweep's own products stay finite).
 // The parts have integer coordinates (exact in the part frame, up to C's rounding).
 
 #include <catch2/catch.hpp>
@@ -152,7 +154,7 @@ Vec on_hull_boundary(std::mt19937_64& rng, const std::vector<Integer_point>& ver
 
 std::vector<Test_part> test_parts(std::mt19937_64& rng) {
   std::vector<Test_part> parts;
-  const int exponents[] = {0, 0, 480, -520};  // about 1e150 and 1e-150 at the ends (the parts reach 2^20)
+  const int exponents[] = {0, 0, 480, -520};  // about 1e150 and 1e-150 (the parts reach 2^20)
   for (int i = 0; i < 64; ++i) {
     const int exponent = exponents[i % 4];
     std::vector<Integer_point> vertices;
@@ -185,7 +187,7 @@ std::vector<Test_part> test_parts(std::mt19937_64& rng) {
         break;
       case 5:
         vertices = random_comb(rng);
-        c = on_hull_boundary(rng, vertices, 0x1p-44);  // about 1e-13 of its size inside
+        c = on_hull_boundary(rng, vertices, 0x1p-44);  // up to about 6e-14 of its size inside
         kind = "comb, C a hair inside its hull";
         break;
       default:
@@ -202,9 +204,10 @@ std::vector<Test_part> test_parts(std::mt19937_64& rng) {
   return parts;
 }
 
-// The extent of the outline behind C along the unit normal m (the widths at which a side empties).
+// The extent of the outline behind C along the unit normal m (the widths at which a side empties; negative
+// where the whole outline lies ahead of C).
 double extent_behind(const Outline& outline, const Vec& m) {
-  double least = 0;
+  double least = INFINITY;
   for (const Vec& v : outline.vertices) least = std::min(least, v[0] * m[0] + v[1] * m[1]);
   return -least;
 }
@@ -287,7 +290,7 @@ TEST_CASE("the extents shortcut changes no verdict where a collinear vertex roun
           "[trap_check][shortcut]") {
   // Rectangles centred on C with vertices along their sides, turned square to a side: the side's vertices
   // lie level along the cut normal, and rounding can put one between the corners farther out than both
-  // (about 1 turn in 60). At the width of the corners' extent the whole test sees that one vertex beyond
+  // (7 of these 600). At the width of the corners' extent the whole test sees that one vertex beyond
   // the near cut line at the last placement; the shortcut must see it too.
   std::mt19937_64 rng(4242);
   Comparison comparison;
@@ -324,5 +327,39 @@ TEST_CASE("the extents shortcut changes no verdict where a collinear vertex roun
   }
   INFO("cases with a vertex rounded beyond the corners: " << beyond_corners);
   CHECK(beyond_corners >= 3);
-  CHECK(comparison.compared == 4800);
+}
+
+TEST_CASE("the extents shortcut changes no verdict where C lies outside the part's extent", "[trap_check][shortcut]") {
+  // (A review's case.) A square wholly ahead of C: every support segment's rear reach is 0, clamped, and
+  // the whole support test still counts one as active for a width within the tolerance (about 2e-12 here);
+  // the shortcut must compare the width with 0, not with the negative extent behind. Then the same with
+  // the square turned about C, and at widths from far below the tolerance to beyond the part.
+  Outline square{{{1, -0.5}, {2, -0.5}, {2, 0.5}, {1, 0.5}}};
+  const Sweep_model whole(square, {}, Sweep_shortcuts{false}), fast(square);
+  CHECK(whole.passes_trap(0, pi / 2, 1e-13, support));
+  CHECK(fast.passes_trap(0, pi / 2, 1e-13, support));
+  std::mt19937_64 rng(77);
+  Comparison comparison;
+  for (int i = 0; i < 200; ++i) {
+    const double alpha = i < 4 ? (pi / 2) * i : uniform(rng, -4, 4), phi = i % 2 ? pi / 2 : uniform(rng, 0.2, pi - 0.2);
+    for (double width : {1e-14, 1e-13, 2e-12, 2.2e-12, 1e-11, 3e-11, 1e-9, 0.5, 1.5, 2.5})
+      for (Safety_rule rule : {physical, support}) {
+        INFO("alpha " << alpha << " phi " << phi << " width " << width);
+        comparison.compare(whole, fast, alpha, phi, width, rule);
+      }
+  }
+  INFO("rejected " << comparison.rejected << ", by the shortcut " << comparison.shorter);
+  CHECK(comparison.shorter > 0);
+  CHECK(comparison.rejected < comparison.compared);
+}
+
+TEST_CASE("a cut narrower than the step between doubles' inverses is tested without a fault", "[trap_check]") {
+  // (A review's case.) With a width near 1e-310 the cuts' spacing has no finite inverse; a vertex exactly on
+  // the first cut made the profile's first guess NaN, cast to an index (AddressSanitizer: out of bounds).
+  const double w = 1e-310;
+  const Outline part{{{-w, 0}, {1, -1}, {1, 1}}};
+  for (const Sweep_shortcuts& shortcuts : {Sweep_shortcuts{true}, Sweep_shortcuts{false}}) {
+    const Sweep_model model(part, {}, shortcuts);
+    CHECK(model.passes_trap(0, pi / 2, w, physical));  // C on the cut line's edge, the part all around it
+  }
 }

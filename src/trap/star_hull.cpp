@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "core/exact_kernel.h"
@@ -35,22 +36,39 @@ Star_hull build_star_hull(const Part& part) {
   for (const auto& v : vertices) from_c.push_back(exact::to_point(v) - c);
 
   // Event directions: the distinct directions of the vertices from C, in
-  // counter-clockwise order from +x. The farthest edge can only change there.
-  // (Each direction made once: the sort compares them n log n times.)
+  // counter-clockwise order from +x, equal ones by index. The farthest edge
+  // can only change there. The vertices are sorted by their angles in
+  // doubles first, then put in exact order by insertion, which costs one
+  // exact comparison per vertex plus one per pair that rounding misordered
+  // (a few), not n log n.
   std::vector<std::size_t> order;
   std::vector<exact::Kernel_direction> direction(n);
+  std::vector<double> approximate_angle(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (from_c[i] == CGAL::NULL_VECTOR) continue;
     order.push_back(i);
     direction[i] = exact::Kernel_direction(from_c[i]);
+    approximate_angle[i] = angle_of(from_c[i]);
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return direction[a] < direction[b]; });
+  // (stable_sort: std::sort degrades to heap sort on input already in
+  // angular order, as most outlines are.)
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return approximate_angle[a] < approximate_angle[b]; });
+  const auto before = [&](std::size_t a, std::size_t b) {
+    return direction[a] < direction[b] || (a < b && direction[a] == direction[b]);
+  };
+  for (std::size_t k = 1; k < order.size(); ++k)
+    for (std::size_t j = k; j > 0 && before(order[j], order[j - 1]); --j) std::swap(order[j], order[j - 1]);
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::size_t> event_of(n, none);
   std::vector<exact::Vector> event_vector;
+  std::vector<double> event_angle;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
-    if (event_vector.empty() || direction[order[k - 1]] != direction[i]) event_vector.push_back(from_c[i]);
+    if (event_vector.empty() || direction[order[k - 1]] != direction[i]) {
+      event_vector.push_back(from_c[i]);
+      event_angle.push_back(approximate_angle[i]);
+    }
     event_of[i] = event_vector.size() - 1;
   }
   const std::size_t events = event_vector.size();
@@ -59,40 +77,43 @@ Star_hull build_star_hull(const Part& part) {
   // consecutive events is narrower than a half turn, and the sum of its end
   // vectors points strictly inside it.
   if (events < 3) throw std::logic_error("star hull: fewer than three vertex directions around the center of mass");
-  std::vector<exact::Vector> inside(events);
-  for (std::size_t k = 0; k < events; ++k) {
-    const exact::Vector& a = event_vector[k];
-    const exact::Vector& b = event_vector[(k + 1) % events];
-    if (!CGAL::is_positive(CGAL::determinant(a, b)))
+  for (std::size_t k = 0; k < events; ++k)
+    if (CGAL::orientation(event_vector[k], event_vector[(k + 1) % events]) != CGAL::LEFT_TURN)
       throw std::logic_error("star hull: a gap of half a turn between vertex directions");
-    inside[k] = a + b;
-  }
 
   // For every interval, the edge whose crossing is farthest from C. An edge
   // seen from C sweeps the intervals between its end points' directions;
   // edges on a line through C sweep none (their points are reached as limits
-  // of their neighbours).
+  // of their neighbours). Crossings are compared along the interval's
+  // inside ray (the sum of its end vectors), and made only where a second
+  // edge sweeps an interval: on a part star-shaped about C, nowhere.
   std::vector<std::size_t> farthest(events, none);
-  std::vector<exact::FT> farthest_parameter(events);
+  std::vector<std::optional<exact::FT>> farthest_parameter(events);
+  const auto crossing = [&](std::size_t edge_start, std::size_t k) {
+    const exact::Vector inside = event_vector[k] + event_vector[(k + 1) % events];
+    return ray_parameter(from_c[edge_start], from_c[(edge_start + 1) % n] - from_c[edge_start], inside);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    const exact::Vector edge = from_c[j] - from_c[i];
     const auto turn = CGAL::orientation(from_c[i], from_c[j]);
     if (turn == CGAL::COLLINEAR) continue;
     std::size_t first = turn == CGAL::LEFT_TURN ? event_of[i] : event_of[j];
     const std::size_t last = turn == CGAL::LEFT_TURN ? event_of[j] : event_of[i];
     for (std::size_t k = first; k != last; k = (k + 1) % events) {
-      const exact::FT t = ray_parameter(from_c[i], edge, inside[k]);
-      if (farthest[k] == none || t > farthest_parameter[k]) {
+      if (farthest[k] == none) {
         farthest[k] = i;
-        farthest_parameter[k] = t;
+        continue;
+      }
+      if (!farthest_parameter[k]) farthest_parameter[k] = crossing(farthest[k], k);
+      exact::FT t = crossing(i, k);
+      if (t > *farthest_parameter[k]) {
+        farthest[k] = i;
+        farthest_parameter[k] = std::move(t);
       }
     }
   }
 
   // Numeric pieces, merged where the same edge continues.
-  std::vector<double> event_angle(events);
-  for (std::size_t k = 0; k < events; ++k) event_angle[k] = angle_of(event_vector[k]);
   Star_hull hull;
   for (std::size_t k = 0; k < events; ++k) {
     double begin = event_angle[k];

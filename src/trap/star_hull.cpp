@@ -40,7 +40,8 @@ Star_hull build_star_hull(const Part& part) {
   // can only change there. The vertices are sorted by their angles in
   // doubles first, then put in exact order by insertion, which costs one
   // exact comparison per vertex plus one per pair that rounding misordered
-  // (a few), not n log n.
+  // (a few), not n log n. (`before` is a strict total order, so the result
+  // is the same whichever sort makes it.)
   std::vector<std::size_t> order;
   std::vector<exact::Kernel_direction> direction(n);
   std::vector<double> approximate_angle(n);
@@ -57,8 +58,12 @@ Star_hull build_star_hull(const Part& part) {
   const auto before = [&](std::size_t a, std::size_t b) {
     return direction[a] < direction[b] || (a < b && direction[a] == direction[b]);
   };
-  for (std::size_t k = 1; k < order.size(); ++k)
-    for (std::size_t j = k; j > 0 && before(order[j], order[j - 1]); --j) std::swap(order[j], order[j - 1]);
+  // (Many vertices on nearly one ray, misordered by rounding, would make the
+  // insertion quadratic: past a few swaps per vertex, an exact sort.)
+  std::size_t swaps = 0;
+  for (std::size_t k = 1; k < order.size() && swaps <= 4 * order.size(); ++k)
+    for (std::size_t j = k; j > 0 && before(order[j], order[j - 1]); --j, ++swaps) std::swap(order[j], order[j - 1]);
+  if (swaps > 4 * order.size()) std::stable_sort(order.begin(), order.end(), before);
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::size_t> event_of(n, none);
   std::vector<exact::Vector> event_vector;
@@ -89,23 +94,27 @@ Star_hull build_star_hull(const Part& part) {
   // edge sweeps an interval: on a part star-shaped about C, nowhere.
   std::vector<std::size_t> farthest(events, none);
   std::vector<std::optional<exact::FT>> farthest_parameter(events);
-  const auto crossing = [&](std::size_t edge_start, std::size_t k) {
-    const exact::Vector inside = event_vector[k] + event_vector[(k + 1) % events];
-    return ray_parameter(from_c[edge_start], from_c[(edge_start + 1) % n] - from_c[edge_start], inside);
+  std::vector<std::optional<exact::Vector>> inside(events);  // made once, where needed
+  const auto inside_of = [&](std::size_t k) -> const exact::Vector& {
+    if (!inside[k]) inside[k] = event_vector[k] + event_vector[(k + 1) % events];
+    return *inside[k];
   };
+  const auto edge_from = [&](std::size_t i) { return from_c[(i + 1) % n] - from_c[i]; };
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     const auto turn = CGAL::orientation(from_c[i], from_c[j]);
     if (turn == CGAL::COLLINEAR) continue;
     std::size_t first = turn == CGAL::LEFT_TURN ? event_of[i] : event_of[j];
     const std::size_t last = turn == CGAL::LEFT_TURN ? event_of[j] : event_of[i];
+    std::optional<exact::Vector> edge;
     for (std::size_t k = first; k != last; k = (k + 1) % events) {
       if (farthest[k] == none) {
         farthest[k] = i;
         continue;
       }
-      if (!farthest_parameter[k]) farthest_parameter[k] = crossing(farthest[k], k);
-      exact::FT t = crossing(i, k);
+      if (!farthest_parameter[k]) farthest_parameter[k] = ray_parameter(from_c[farthest[k]], edge_from(farthest[k]), inside_of(k));
+      if (!edge) edge = edge_from(i);
+      exact::FT t = ray_parameter(from_c[i], *edge, inside_of(k));
       if (t > *farthest_parameter[k]) {
         farthest[k] = i;
         farthest_parameter[k] = std::move(t);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "partfeed/safe_function.h"
@@ -45,6 +46,37 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
       CHECK(width >= bounds.lower - slack);
       CHECK(width <= bounds.upper + slack);
     }
+  }
+}
+
+TEST_CASE("F_safe lies within the sweep's bounds on a sawtooth with many vertices on one ray from C",
+          "[trap][property]") {
+  // Vertices k u (k = 1 .. 100) on the ray from C = 0 in direction u = (1/3, 1/7), teeth between them, closed
+  // round C: the vertices on the ray have one exact direction, but their doubles' angles differ in the last
+  // bits, so the star hull's sort by angle in doubles misorders them and its exact insertion gives way to
+  // an exact sort (more than four swaps per vertex). Each tooth edge sweeps intervals another edge sweeps
+  // too, so the crossings are compared exactly.
+  const Rational_point u{Rational(1, 3), Rational(1, 7)}, w{Rational(-1, 7), Rational(1, 3)};
+  const auto at = [&](Rational a, Rational b) { return Rational_point{a * u.x + b * w.x, a * u.y + b * w.y}; };
+  std::vector<Rational_point> outline;
+  const int teeth = 100;
+  for (int k = 1; k <= teeth; ++k) {
+    outline.push_back(at(k, 0));
+    if (k < teeth) outline.push_back(at(Rational(2 * k + 1, 2), Rational(1, 10)));
+  }
+  for (const auto& [a, b] : {std::pair<int, int>{teeth, -3}, {-3, -3}, {-3, 3}}) outline.push_back(at(a, b));
+  const Part part(outline, Rational_point{0, 0});
+  const Safe_function safe(part);
+  const trap_check::Outline sweep = sweep_outline(part);
+  const double slack = 1e-9 * part.diameter();
+  for (int k = 0; k < 90; ++k) {
+    const double alpha = 2.0 * k + 0.37;
+    const double width = safe(alpha);
+    const trap_check::Width_bounds bounds =
+        trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
+    INFO("alpha " << alpha << ": F_safe " << width << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
+    CHECK(width >= bounds.lower - slack);
+    CHECK(width <= bounds.upper + slack);
   }
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "trap/safety_sweep.h"
+#include "comb_outline.h"
 
 namespace {
 
@@ -87,7 +88,6 @@ std::vector<Integer_point> random_star(std::mt19937_64& rng, int n) {
 std::vector<Integer_point> random_comb(std::mt19937_64& rng) {
   const int teeth = 2 + int(rng() % 4);
   const std::int64_t base = 1000 + std::int64_t(rng() % 4000);
-  std::vector<Integer_point> points{{0, 0}};
   std::int64_t x = 0;
   std::vector<std::array<std::int64_t, 3>> spans;
   for (int i = 0; i < teeth; ++i) {
@@ -96,15 +96,7 @@ std::vector<Integer_point> random_comb(std::mt19937_64& rng) {
     spans.push_back({x0, x1, base + 1000 + std::int64_t(rng() % 12000)});
     x = x1;
   }
-  points.push_back({x, 0});
-  for (int i = teeth; i-- > 0;) {
-    const auto& [x0, x1, top] = spans[std::size_t(i)];
-    points.push_back({x1, top});
-    points.push_back({x0, top});
-    if (i > 0) points.push_back({x0, base});
-    if (i > 0) points.push_back({spans[std::size_t(i) - 1][1], base});
-  }
-  return points;
+  return partfeed::test::comb_outline(spans, base);
 }
 
 // A rectangle with extra vertices along its sides (the hull leaves them out), its sides along a Pythagorean

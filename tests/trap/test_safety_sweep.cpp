@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "trap/safety_sweep.h"
+#include "comb_outline.h"
 
 namespace {
 
@@ -676,7 +677,6 @@ TEST_CASE("guillotine principle: P_alpha passes T(phi, g) iff g <= F(alpha + 90 
 Outline random_comb(std::mt19937_64& rng) {
   const int teeth = 2 + int(rng() % 5);
   const double h = uniform(rng, 0.2, 0.8);
-  Points points{{0, 0}};
   double x = 0.0;
   std::vector<std::array<double, 3>> spans;  // x0, x1, height of each tooth
   for (int i = 0; i < teeth; ++i) {
@@ -684,14 +684,7 @@ Outline random_comb(std::mt19937_64& rng) {
     spans.push_back({x0, x1, h + uniform(rng, 0.3, 2.5)});
     x = x1;
   }
-  points.push_back({x, 0});
-  for (int i = teeth; i-- > 0;) {
-    const auto& [x0, x1, top] = spans[std::size_t(i)];
-    points.push_back({x1, top});
-    points.push_back({x0, top});
-    if (i > 0) points.push_back({x0, h});
-    if (i > 0) points.push_back({spans[std::size_t(i) - 1][1], h});
-  }
+  const Points points = partfeed::test::comb_outline(spans, h);
   return make_outline(points, area_centroid(points));
 }
 

@@ -201,16 +201,16 @@ struct Width_bounds {
   double upper;
 };
 
-// A reusable checker for one outline: the radial function and the sampled lines (part frame) are built
-// once; every query below reuses them. The queries are const and thread-safe. Throws std::invalid_argument
-// on a bad outline (fewer than 3 vertices, non-finite or all at the origin) or resolution (directions < 4,
-// placements < 2, or above 10^7).
 // The ways passes_trap settles a verdict before its whole test; none changes one (tests turn them off to
 // check that).
 struct Sweep_shortcuts {
   bool extents_first = true;  // a part too short along the cut normal for the width falls at once
 };
 
+// A reusable checker for one outline: the radial function and the sampled lines (part frame) are built
+// once; every query below reuses them. The queries are const and thread-safe. Throws std::invalid_argument
+// on a bad outline (fewer than 3 vertices, non-finite or all at the origin) or resolution (directions < 4,
+// placements < 2, or above 10^7).
 class Sweep_model {
  public:
   explicit Sweep_model(const Outline&, const Sweep_resolution& = {}, const Sweep_shortcuts& = {});

@@ -112,7 +112,8 @@ Star_hull build_star_hull(const Part& part) {
         farthest[k] = i;
         continue;
       }
-      if (!farthest_parameter[k]) farthest_parameter[k] = ray_parameter(from_c[farthest[k]], edge_from(farthest[k]), inside_of(k));
+      if (!farthest_parameter[k])
+        farthest_parameter[k] = ray_parameter(from_c[farthest[k]], edge_from(farthest[k]), inside_of(k));
       if (!edge) edge = edge_from(i);
       exact::FT t = ray_parameter(from_c[i], *edge, inside_of(k));
       if (t > *farthest_parameter[k]) {

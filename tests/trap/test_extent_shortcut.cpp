@@ -69,7 +69,8 @@ struct Test_part {
 Test_part make_part(std::string name, const std::vector<Integer_point>& vertices, Vec c, int exponent) {
   Test_part part{std::move(name), {}};
   for (const auto& v : vertices)
-    part.outline.vertices.push_back({std::ldexp(double(v[0]) - c[0], exponent), std::ldexp(double(v[1]) - c[1], exponent)});
+    part.outline.vertices.push_back(
+        {std::ldexp(double(v[0]) - c[0], exponent), std::ldexp(double(v[1]) - c[1], exponent)});
   return part;
 }
 
@@ -141,7 +142,8 @@ Vec on_hull_boundary(std::mt19937_64& rng, const std::vector<Integer_point>& ver
   const Integer_point& a = hull[i];
   const Integer_point& b = hull[(i + 1) % hull.size()];
   // The inward normal of a counter-clockwise edge, (-dy, dx), times `inward`.
-  return {0.5 * double(a[0] + b[0]) - inward * double(b[1] - a[1]), 0.5 * double(a[1] + b[1]) + inward * double(b[0] - a[0])};
+  return {0.5 * double(a[0] + b[0]) - inward * double(b[1] - a[1]),
+          0.5 * double(a[1] + b[1]) + inward * double(b[0] - a[0])};
 }
 
 std::vector<Test_part> test_parts(std::mt19937_64& rng) {
@@ -205,10 +207,27 @@ double extent_behind(const Outline& outline, const Vec& m) {
 }
 
 
+// The orientation that turns edge e of the outline square to a cut at angle phi: the cut normal, at angle
+// phi - 90 deg - alpha in the part frame, along one of the edge's two normals (picked by `rng`).
+double square_to_edge(const Outline& outline, std::size_t e, double phi, std::mt19937_64& rng) {
+  const Vec& p = outline.vertices[e];
+  const Vec& q = outline.vertices[(e + 1) % outline.vertices.size()];
+  const double normal = std::atan2(q[1] - p[1], q[0] - p[0]) + pi / 2 * double(1 + 2 * (rng() % 2));
+  return phi - pi / 2 - normal;
+}
+
+// The cut normal in the part frame, as passes_trap makes it.
+Vec cut_normal(double alpha, double phi) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const Vec m_track{std::sin(phi), -std::cos(phi)};
+  return {ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
+}
+
 // The verdicts of both models, and whether the shortcut's test holds, counted.
 struct Comparison {
   int compared = 0, rejected = 0, shorter = 0;
-  void compare(const Sweep_model& whole, const Sweep_model& fast, double alpha, double phi, double width, Safety_rule rule) {
+  void compare(const Sweep_model& whole, const Sweep_model& fast, double alpha, double phi, double width,
+               Safety_rule rule) {
     const bool expected = whole.passes_trap(alpha, phi, width, rule);
     const bool too_short = whole.shorter_than_cut(alpha, phi, width, rule);
     CHECK(fast.passes_trap(alpha, phi, width, rule) == expected);
@@ -232,17 +251,13 @@ TEST_CASE("the extents shortcut changes no verdict, at the threshold and beside 
       // The cut normal (part frame) at angle phi - 90 deg - alpha: square to a random edge of the part (to
       // the bit, or a hair beside it), or to an axis, or anywhere.
       const std::size_t e = std::size_t(rng() % outline.vertices.size());
-      const Vec& p = outline.vertices[e];
-      const Vec& q = outline.vertices[(e + 1) % outline.vertices.size()];
-      const double square_to_edge = phi - pi / 2 - (std::atan2(q[1] - p[1], q[0] - p[0]) + pi / 2 * double(1 + 2 * (rng() % 2)));
+      const double square = square_to_edge(outline, e, phi, rng);
       const double hair = uniform(rng, -1, 1) * std::pow(10.0, -double(10 + rng() % 7));
       const double alpha = i < 1   ? (pi / 2) * double(rng() % 4)
-                           : i < 3 ? square_to_edge
-                           : i < 6 ? square_to_edge + hair
+                           : i < 3 ? square
+                           : i < 6 ? square + hair
                                    : uniform(rng, -4, 4);
-      const double ca = std::cos(alpha), sa = std::sin(alpha);
-      const Vec m_track{std::sin(phi), -std::cos(phi)};
-      const Vec m{ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
+      const Vec m = cut_normal(alpha, phi);
       const double behind = extent_behind(outline, m), ahead = extent_behind(outline, {-m[0], -m[1]});
       for (Safety_rule rule : {physical, support}) {
         // The whole test's threshold by bisection (its verdict is monotone in the width up to the placements'
@@ -295,13 +310,9 @@ TEST_CASE("the extents shortcut changes no verdict where a collinear vertex roun
     const Outline& outline = part.outline;
     const Sweep_model whole(outline, {}, Sweep_shortcuts{false}), fast(outline);
     const std::size_t e = std::size_t(rng() % outline.vertices.size());
-    const Vec& p = outline.vertices[e];
-    const Vec& q = outline.vertices[(e + 1) % outline.vertices.size()];
     const double phi = i % 2 == 0 ? pi / 2 : uniform(rng, 0.2, pi - 0.2);
-    const double alpha = phi - pi / 2 - (std::atan2(q[1] - p[1], q[0] - p[0]) + pi / 2 * double(1 + 2 * (rng() % 2)));
-    const double ca = std::cos(alpha), sa = std::sin(alpha);
-    const Vec m_track{std::sin(phi), -std::cos(phi)};
-    const Vec m{ca * m_track[0] + sa * m_track[1], -sa * m_track[0] + ca * m_track[1]};
+    const double alpha = square_to_edge(outline, e, phi, rng);
+    const Vec m = cut_normal(alpha, phi);
     const double extent = extent_behind(outline, m);
     // The four corners' extent (vertices 0, n/4, n/2, 3n/4).
     double corners_extent = 0;

@@ -117,7 +117,8 @@ struct Trap_design {
 // orientations from the most probable down and returns the first fed, else
 // the most probable one's no_trap result. Precondition: `safe` and `push` were
 // built from `part`. Throws Invalid_option for bad options (see validate),
-// Limit_exceeded for a part more than 10^6 times as long as it is wide (its
+// Limit_exceeded for a part more than 10^6 times as long as it is wide, or
+// reaching beyond 1e150 or within 1e-140 from its center of mass (its
 // safe widths are beyond double precision; checked only once a search is
 // needed), and std::logic_error if the independent check rejects every
 // candidate design (a bug in one of the two models).

@@ -207,7 +207,8 @@ typedef struct partfeed_trap_design partfeed_trap_design;
  * sweep. Returns PARTFEED_OK (designed), PARTFEED_NO_DESIGN (no trap exists:
  * *out is filled all the same, and its JSON gives the reason),
  * INVALID_OPTION (including an orientation the part does not have),
- * LIMIT_EXCEEDED (a part more than 10^6 times as long as it is wide),
+ * LIMIT_EXCEEDED (a part more than 10^6 times as long as it is wide, or
+ *   reaching beyond 1e150 or within 1e-140 from its center of mass),
  * INVALID_ARGUMENT. Free *out with partfeed_trap_design_free. */
 PARTFEED_API partfeed_status partfeed_design_guillotine_trap(const partfeed_part* part, const char* options_json,
                                                              partfeed_trap_design** out);

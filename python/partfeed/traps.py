@@ -63,7 +63,8 @@ def design_guillotine_trap(part, *, orientation=None, gap_only=False, min_trap_a
     With the same options, ``to_json()`` is what ``guillotine_trap PART
     --format json`` prints. Raises ``InvalidOption`` for out-of-range values
     (the library's message names the option, e.g. "orientation 7: ..."),
-    ``LimitExceeded`` for a part more than 10^6 times as long as it is wide,
+    ``LimitExceeded`` for a part more than 10^6 times as long as it is wide
+    (or reaching beyond 1e150 or within 1e-140 from its center of mass),
     ``TypeError`` for an unknown keyword. The
     GIL is released while the design runs.
     """

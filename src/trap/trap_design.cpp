@@ -39,6 +39,10 @@ constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve
 // with room for the search's and the check's tolerances.
 constexpr double max_aspect_ratio = 1e6;
+// The part's reach from C, in its input units: beyond these, products of two
+// lengths (cross products in the brute-force check) leave the range where
+// doubles keep their precision.
+constexpr double max_reach = 1e150, min_reach = 1e-140;
 // The shift of largest lead only seeds the choice of phi, which is then set
 // at the middle of its feeding range: a few thousandths of a degree will do.
 constexpr int golden_iterations = 12;
@@ -353,8 +357,22 @@ bool no_trap_exactly(const Push_function& push, std::size_t p, Trap_design& desi
 
 // Safe widths are evaluated in doubles: a part far longer than it is wide
 // has features that rounding at its length swamps, and neither the search
-// nor the brute-force check could tell its orientations apart.
+// nor the brute-force check could tell its orientations apart; nor can they
+// work on a part whose size squared overflows or underflows.
 void check_proportions(const Part& part, const std::vector<std::array<double, 2>>& hull) {
+  double reach = 0;
+  for (const auto& p : hull) reach = std::max({reach, std::fabs(p[0]), std::fabs(p[1])});
+  if (!(reach <= max_reach && reach >= min_reach)) {
+    std::ostringstream out;
+    out << "the part reaches ";
+    if (std::isfinite(reach))
+      out << reach << " from its center of mass";
+    else
+      out << "beyond the range of a double from its center of mass";
+    out << "; guillotine-trap design evaluates safe widths in double precision and needs that reach between "
+        << min_reach << " and " << max_reach << " (scale its coordinates)";
+    throw Limit_exceeded(out.str());
+  }
   const double width = hull_width(hull);
   if (width * max_aspect_ratio >= part.diameter()) return;
   std::ostringstream out;

@@ -175,6 +175,38 @@ TEST_CASE("a fork whose tines and handle rest on opposite sides of the cut gets 
   }
 }
 
+TEST_CASE("a part too large or too small for products of doubles is refused with its reach", "[trap][design][limits]") {
+  // seed 000's example part scaled by 10^160 (its squares overflow: the
+  // brute-force check's cross products would be infinite), by 10^200 and by
+  // 10^-160; at 10^100 it is designed as at scale 1.
+  const Part example = load_part(std::string(PARTFEED_DATA_DIR) + "/parts/seed000_example.json");
+  const auto scaled = [&](const char* factor) {
+    const Rational k = parse_rational(factor);
+    std::vector<Rational_point> outline;
+    for (const auto& v : example.vertices()) outline.push_back({v.x * k, v.y * k});
+    const Rational_point& c = example.center_of_mass();
+    return Part(outline, Rational_point{c.x * k, c.y * k});
+  };
+  for (const char* factor : {"1e160", "1e200", "1e-160"}) {
+    INFO("scaled by " << factor);
+    const Part part = scaled(factor);
+    const Push_function push(part);
+    const Safe_function safe(part);
+    CHECK_THROWS_AS(design_guillotine_trap(part, push, safe), Limit_exceeded);
+    CHECK_THROWS_WITH(design_guillotine_trap(part, push, safe),
+                      Catch::Matchers::Contains("from its center of mass") && Catch::Matchers::Contains("scale its coordinates"));
+  }
+  const Part large = scaled("1e100");
+  const Push_function push(large), example_push(example);
+  const Trap_design design = design_guillotine_trap(large, push, Safe_function(large));
+  const Trap_design reference = design_guillotine_trap(example, example_push, Safe_function(example));
+  REQUIRE(design.status == Trap_status::designed);
+  CHECK(design.verified);
+  CHECK(design.preferred == reference.preferred);
+  CHECK(design.trap.phi_degrees == Approx(reference.trap.phi_degrees).margin(1e-6));
+  CHECK(design.trap.width / 1e100 == Approx(reference.trap.width).epsilon(1e-9));
+}
+
 TEST_CASE("a part too long for its width to resolve in doubles is refused with its ratio", "[trap][design][limits]") {
   // Found by fuzz_guillotine_trap (tests/data/fuzz_regressions/): 10^31 long,
   // 10 wide. Its fence analysis is exact and works; safe widths are not.

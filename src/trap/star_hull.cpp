@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -14,8 +15,20 @@ namespace {
 
 constexpr double two_pi = 6.283185307179586476925286766559;
 
+// A coordinate to double precision whatever the lazy number's state: the
+// middle of its interval where that is tight (almost always), else its exact
+// value. (CGAL's to_double accepts an interval 1e-5 wide: where a small part
+// lies far from the origin, a difference from C cancels that much, and its
+// angles and distances would be no better.)
+double accurate(const exact::FT& x) {
+  const auto [low, high] = CGAL::to_interval(x);
+  if (high - low <= 4 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(low), std::fabs(high)))
+    return 0.5 * (low + high);
+  return CGAL::to_double(x.exact());
+}
+
 double angle_of(const exact::Vector& v) {
-  double a = std::atan2(CGAL::to_double(v.y()), CGAL::to_double(v.x()));
+  double a = std::atan2(accurate(v.y()), accurate(v.x()));
   return a < 0 ? a + two_pi : a;
 }
 
@@ -40,7 +53,7 @@ Star_hull build_star_hull(const Part& part) {
   // can only change there. The vertices are sorted by their angles in
   // doubles first, then put in exact order by insertion, which costs one
   // exact comparison per vertex plus one per pair that rounding misordered
-  // (a few), not n log n. (`before` is a strict total order, so the result
+  // (a few), not n log n. (`before` is a strict total order, so the order
   // is the same whichever sort makes it.)
   std::vector<std::size_t> order;
   std::vector<exact::Kernel_direction> direction(n);
@@ -140,10 +153,10 @@ Star_hull build_star_hull(const Part& part) {
     if (piece.edge != none) {
       const std::size_t i = piece.edge;
       const exact::Vector edge = from_c[(i + 1) % n] - from_c[i];
-      const double ex = CGAL::to_double(edge.x()), ey = CGAL::to_double(edge.y());
+      const double ex = accurate(edge.x()), ey = accurate(edge.y());
       const double length = std::hypot(ex, ey);
       double nx = ey / length, ny = -ex / length;
-      double distance = nx * CGAL::to_double(from_c[i].x()) + ny * CGAL::to_double(from_c[i].y());
+      double distance = nx * accurate(from_c[i].x()) + ny * accurate(from_c[i].y());
       if (distance < 0) {
         nx = -nx;
         ny = -ny;

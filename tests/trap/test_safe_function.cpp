@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "partfeed/part.h"
 #include "partfeed/part_reader.h"
@@ -116,6 +118,32 @@ TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their mi
     }
     CHECK(safe.samples().size() == Safe_function::sample_count);
     CHECK(safe.samples()[100] == Approx(safe(100 * Safe_function::sample_step_degrees())));
+  }
+}
+
+TEST_CASE("F_safe of a small part far from the origin is that of the same part at the origin", "[trap][safe]") {
+  // (A review's case.) 3e-10 across, its center of mass at (1/3, 1/7): each
+  // vertex's difference from C cancels all but a few digits of the doubles
+  // near (1/3, 1/7), so the lazy kernel's intervals for them are 1e-7 wide
+  // until refined, and angles and distances taken from those intervals put
+  // the star hull's break points 1e-7 off (some pieces empty, some out of
+  // order). The same part translated to the origin, exactly, has tight ones.
+  const Part far_part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/tiny_far_from_origin.json");
+  const Rational_point& c = far_part.center_of_mass();
+  std::vector<Rational_point> at_origin;
+  for (const auto& v : far_part.vertices()) at_origin.push_back({v.x - c.x, v.y - c.y});
+  const Part near_part(at_origin, Rational_point{0, 0});
+  const Safe_function far_safe(far_part), near_safe(near_part);
+  for (double alpha = 0.25; alpha < 180; alpha += 0.5) {
+    INFO("alpha " << alpha);
+    CHECK(far_safe(alpha) == Approx(near_safe(alpha)).epsilon(1e-12));
+  }
+  const auto far_outline = far_safe.star_hull_outline(), near_outline = near_safe.star_hull_outline();
+  REQUIRE(far_outline.size() == near_outline.size());
+  for (std::size_t k = 0; k < far_outline.size(); ++k) {
+    INFO("star hull corner " << k);
+    CHECK(far_outline[k][0] == Approx(near_outline[k][0]).margin(1e-24));
+    CHECK(far_outline[k][1] == Approx(near_outline[k][1]).margin(1e-24));
   }
 }
 

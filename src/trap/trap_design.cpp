@@ -365,10 +365,12 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
   if (!(reach <= max_reach && reach >= min_reach)) {
     std::ostringstream out;
     out << "the part reaches ";
-    if (std::isfinite(reach))
-      out << reach << " from its center of mass";
-    else
+    if (!std::isfinite(reach))
       out << "beyond the range of a double from its center of mass";
+    else if (reach == 0)
+      out << "less than the least double from its center of mass";
+    else
+      out << reach << " from its center of mass";
     out << "; guillotine-trap design evaluates safe widths in double precision and needs that reach between "
         << min_reach << " and " << max_reach << " (scale its coordinates)";
     throw Limit_exceeded(out.str());

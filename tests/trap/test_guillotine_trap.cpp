@@ -177,8 +177,9 @@ TEST_CASE("a fork whose tines and handle rest on opposite sides of the cut gets 
 
 TEST_CASE("a part too large or too small for products of doubles is refused with its reach", "[trap][design][limits]") {
   // seed 000's example part scaled by 10^160 (its squares overflow: the
-  // brute-force check's cross products would be infinite), by 10^200 and by
-  // 10^-160; at 10^100 it is designed as at scale 1.
+  // brute-force check's cross products would be infinite), by 10^200, by
+  // 10^-160 and by 10^-400 (below the least double); at 10^100 it is
+  // designed as at scale 1.
   const Part example = load_part(std::string(PARTFEED_DATA_DIR) + "/parts/seed000_example.json");
   const auto scaled = [&](const char* factor) {
     const Rational k = parse_rational(factor);
@@ -187,7 +188,7 @@ TEST_CASE("a part too large or too small for products of doubles is refused with
     const Rational_point& c = example.center_of_mass();
     return Part(outline, Rational_point{c.x * k, c.y * k});
   };
-  for (const char* factor : {"1e160", "1e200", "1e-160"}) {
+  for (const char* factor : {"1e160", "1e200", "1e-160", "1e-400"}) {
     INFO("scaled by " << factor);
     const Part part = scaled(factor);
     const Push_function push(part);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -15,22 +14,33 @@ namespace {
 
 constexpr double two_pi = 6.283185307179586476925286766559;
 
-// A coordinate to double precision whatever the lazy number's state: the
-// middle of its interval where that is tight (almost always), else its exact
-// value. (CGAL's to_double accepts an interval 1e-5 wide: where a small part
-// lies far from the origin, a difference from C cancels that much, and its
-// angles and distances would be no better.)
-double accurate(const exact::FT& x) {
-  const auto [low, high] = CGAL::to_interval(x);
-  if (high - low <= 4 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(low), std::fabs(high)))
-    return 0.5 * (low + high);
-  return CGAL::to_double(x.exact());
-}
+// Coordinates in doubles to 1e-13 of the part's size whatever the lazy
+// numbers' state: the middle of a number's interval where that is that
+// narrow (almost always: then the value CGAL's to_double gives), else its
+// exact value. (to_double accepts an interval 1e-5 of the number wide: where
+// a small part lies far from the origin, its differences from C cancel that
+// much, and its angles and distances would be no better.)
+class Coordinates {
+ public:
+  explicit Coordinates(const std::vector<exact::Vector>& from_c) {
+    double reach = 0;
+    for (const auto& v : from_c)
+      for (const auto& [low, high] : {CGAL::to_interval(v.x()), CGAL::to_interval(v.y())})
+        reach = std::max({reach, std::fabs(low), std::fabs(high)});
+    room_ = 1e-13 * reach;
+  }
+  double operator()(const exact::FT& x) const {
+    const auto [low, high] = CGAL::to_interval(x);
+    return high - low <= room_ ? 0.5 * (low + high) : CGAL::to_double(x.exact());
+  }
+  double angle(const exact::Vector& v) const {
+    const double a = std::atan2((*this)(v.y()), (*this)(v.x()));
+    return a < 0 ? a + two_pi : a;
+  }
 
-double angle_of(const exact::Vector& v) {
-  double a = std::atan2(accurate(v.y()), accurate(v.x()));
-  return a < 0 ? a + two_pi : a;
-}
+ private:
+  double room_ = 0;
+};
 
 // The ray parameter at which the ray C + t d meets the line through a, b,
 // in units of |d| (exact; the ray is known to cross the edge).
@@ -47,6 +57,7 @@ Star_hull build_star_hull(const Part& part) {
   std::vector<exact::Vector> from_c;
   from_c.reserve(n);
   for (const auto& v : vertices) from_c.push_back(exact::to_point(v) - c);
+  const Coordinates coordinates(from_c);
 
   // Event directions: the distinct directions of the vertices from C, in
   // counter-clockwise order from +x, equal ones by index. The farthest edge
@@ -62,7 +73,7 @@ Star_hull build_star_hull(const Part& part) {
     if (from_c[i] == CGAL::NULL_VECTOR) continue;
     order.push_back(i);
     direction[i] = exact::Kernel_direction(from_c[i]);
-    approximate_angle[i] = angle_of(from_c[i]);
+    approximate_angle[i] = coordinates.angle(from_c[i]);
   }
   // (stable_sort: std::sort degrades to heap sort on input already in
   // angular order, as most outlines are.)
@@ -153,10 +164,10 @@ Star_hull build_star_hull(const Part& part) {
     if (piece.edge != none) {
       const std::size_t i = piece.edge;
       const exact::Vector edge = from_c[(i + 1) % n] - from_c[i];
-      const double ex = accurate(edge.x()), ey = accurate(edge.y());
+      const double ex = coordinates(edge.x()), ey = coordinates(edge.y());
       const double length = std::hypot(ex, ey);
       double nx = ey / length, ny = -ex / length;
-      double distance = nx * accurate(from_c[i].x()) + ny * accurate(from_c[i].y());
+      double distance = nx * coordinates(from_c[i].x()) + ny * coordinates(from_c[i].y());
       if (distance < 0) {
         nx = -nx;
         ny = -ny;

@@ -77,8 +77,10 @@ struct Fence_layout {
 // Precondition: `push` was built from `part` and `design` from `push`. Throws
 // Invalid_option when the design has no fences on walls (no_design, or a push
 // plan) or when options.belt_width is negative, not finite, or (when not 0)
-// not wider than the part. A belt too narrow for the layout is not an error:
-// fits is false.
+// not wider than the part, and Limit_exceeded for a part reaching beyond 1e30
+// or within 1e-30 of its units from its center of mass (a drawing's numbers
+// are read as single floats). A belt too narrow for the layout is not an
+// error: fits is false.
 PARTFEED_API Fence_layout fence_layout(const Part& part, const Push_function& push, const Fence_design& design,
                           const Fence_drawing_options& options = Fence_drawing_options());
 

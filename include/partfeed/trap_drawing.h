@@ -30,7 +30,9 @@
 namespace partfeed {
 
 // The whole SVG document. Throws Invalid_option when the design has no trap
-// (status no_trap). Precondition: `safe` and `design` were made from `part`
+// (status no_trap), and Limit_exceeded for a part reaching beyond 1e30 or
+// within 1e-30 of its units from its center of mass (a drawing's numbers are
+// read as single floats). Precondition: `safe` and `design` were made from `part`
 // (the design carries every orientation the drawing needs).
 PARTFEED_API std::string trap_design_svg(const Part& part, const Safe_function& safe, const Trap_design& design);
 

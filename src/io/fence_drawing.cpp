@@ -246,6 +246,7 @@ std::vector<Svg_point> fence_samples(const Fence_placement& f, double step) {
 void check_drawable(const Part& part, const Fence_design& design, const Fence_drawing_options& options) {
   if (design.status != Fence_design::Status::designed || design.fences.empty())
     throw Invalid_option("a fence drawing needs a design; this one has none (" + design.reason + ")");
+  io::check_drawable_size(part);
   for (const Fence& f : design.fences)
     if (f.wall == Wall::none) throw Invalid_option("a push plan (no belt, no walls) has no fence layout to draw");
   if (!std::isfinite(options.belt_width) || options.belt_width < 0)

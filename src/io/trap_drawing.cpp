@@ -154,6 +154,7 @@ void draw_safe_function(Svg_writer& svg, const Safe_function& safe, const Trap_d
 std::string trap_design_svg(const Part& part, const Safe_function& safe, const Trap_design& design) {
   if (design.status != Trap_status::designed)
     throw Invalid_option("a trap drawing needs a design; this one has none (" + design.message + ")");
+  io::check_drawable_size(part);
   const Guillotine_trap& trap = design.trap;
   const double diameter = part.diameter();
   const Drawing_scale s(diameter);

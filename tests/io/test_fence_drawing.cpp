@@ -111,6 +111,26 @@ TEST_CASE("seed 000's design drawn: walls, one group per fence, the part at the 
   CHECK(svg.size() < 100000);
 }
 
+TEST_CASE("a part too large or too small for a drawing's numbers is refused with its reach", "[io][svg][fence]") {
+  // seed 000's example part scaled: its fence design is exact at any scale,
+  // but a drawing's numbers are doubles read as single floats by viewers.
+  const Part& example = seed().part;
+  for (const char* factor : {"1e40", "1e160", "1e-40", "1e-400"}) {
+    INFO("scaled by " << factor);
+    const Rational k = parse_rational(factor);
+    std::vector<Rational_point> outline;
+    for (const auto& v : example.vertices()) outline.push_back({v.x * k, v.y * k});
+    const Part part(outline, Rational_point{example.center_of_mass().x * k, example.center_of_mass().y * k});
+    const Push_function push(part);
+    const Fence_design design = design_fences(push);
+    REQUIRE(design.status == Fence_design::Status::designed);
+    CHECK(design.fences.size() == seed().design.fences.size());
+    CHECK_THROWS_AS(fence_design_svg(part, push, design, Fence_drawing_options()), Limit_exceeded);
+    CHECK_THROWS_WITH(fence_design_svg(part, push, design, Fence_drawing_options()),
+                      Catch::Matchers::Contains("from its center of mass") && Catch::Matchers::Contains("scale its coordinates"));
+  }
+}
+
 TEST_CASE("a given belt width is respected", "[io][svg][fence]") {
   const auto& s = seed();
   Fence_drawing_options options;

@@ -9,6 +9,7 @@
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "partfeed/part_reader.h"
+#include "partfeed/trap_drawing.h"
 #include "support/fuzz_findings.h"
 
 using namespace partfeed;
@@ -206,6 +207,8 @@ TEST_CASE("a part too large or too small for products of doubles is refused with
   CHECK(design.preferred == reference.preferred);
   CHECK(design.trap.phi_degrees == Approx(reference.trap.phi_degrees).margin(1e-6));
   CHECK(design.trap.width / 1e100 == Approx(reference.trap.width).epsilon(1e-9));
+  // Its drawing is refused: a viewer reads the SVG's numbers as single floats.
+  CHECK_THROWS_AS(trap_design_svg(large, Safe_function(large), design), Limit_exceeded);
 }
 
 TEST_CASE("a part too long for its width to resolve in doubles is refused with its ratio", "[trap][design][limits]") {

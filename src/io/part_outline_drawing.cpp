@@ -1,35 +1,14 @@
 #include "io/part_outline_drawing.h"
 
-#include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "core/part_reach.h"
 #include "io/radians.h"
-#include "partfeed/errors.h"
 
 namespace partfeed {
 namespace io {
 
-void check_drawable_size(const Part& part) {
-  constexpr double least = 1e-30, most = 1e30;
-  double reach = 0;
-  for (const auto& v : part.hull()) {
-    reach = std::max(reach, std::fabs(Rational(v.x - part.center_of_mass().x).get_d()));
-    reach = std::max(reach, std::fabs(Rational(v.y - part.center_of_mass().y).get_d()));
-  }
-  if (reach >= least && reach <= most) return;
-  std::ostringstream out;
-  out << "the part reaches ";
-  if (!std::isfinite(reach))
-    out << "beyond the range of a double";
-  else if (reach == 0)
-    out << "less than the least double";
-  else
-    out << reach;
-  out << " from its center of mass; a drawing needs that reach between " << least << " and " << most
-      << " (scale its coordinates)";
-  throw Limit_exceeded(out.str());
-}
+void check_drawable_size(const Part& part) { core::require_reach(part, 1e-30, 1e30, "a drawing"); }
 
 std::vector<Svg_point> part_frame_points(const std::vector<Rational_point>& points, const Rational_point& center_of_mass) {
   std::vector<Svg_point> out;

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/part_reach.h"
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
 #include "trap/orientation_on_track.h"
@@ -360,21 +361,8 @@ bool no_trap_exactly(const Push_function& push, std::size_t p, Trap_design& desi
 // nor the brute-force check could tell its orientations apart; nor can they
 // work on a part whose size squared overflows or underflows.
 void check_proportions(const Part& part, const std::vector<std::array<double, 2>>& hull) {
-  double reach = 0;
-  for (const auto& p : hull) reach = std::max({reach, std::fabs(p[0]), std::fabs(p[1])});
-  if (!(reach <= max_reach && reach >= min_reach)) {
-    std::ostringstream out;
-    out << "the part reaches ";
-    if (!std::isfinite(reach))
-      out << "beyond the range of a double from its center of mass";
-    else if (reach == 0)
-      out << "less than the least double from its center of mass";
-    else
-      out << reach << " from its center of mass";
-    out << "; guillotine-trap design evaluates safe widths in double precision and needs that reach between "
-        << min_reach << " and " << max_reach << " (scale its coordinates)";
-    throw Limit_exceeded(out.str());
-  }
+  core::require_reach(part, min_reach, max_reach,
+                      "guillotine-trap design, which evaluates safe widths in double precision,");
   const double width = hull_width(hull);
   if (width * max_aspect_ratio >= part.diameter()) return;
   std::ostringstream out;

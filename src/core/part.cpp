@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/outline_checks.h"
 #include "partfeed/errors.h"
@@ -105,13 +106,39 @@ Part::Part(std::vector<Rational_point> outline, std::optional<Rational_point> ce
   check_center_of_mass(outline, checked, center_of_mass_, center_of_mass_given_);
 }
 
+namespace {
+
+// About log2 |q| (within one), for q != 0.
+long binary_exponent(const Rational& q) {
+  return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+}
+
+}  // namespace
+
 double Part::diameter() const {
   // Rotating calipers over the hull, in doubles: the value only scales drawings.
+  // The coordinates are first divided by a power of two (exactly) that brings
+  // the largest near 1, so that their squares stay finite and normal at any
+  // scale (coordinates beyond a double's range included); the result is
+  // scaled back, and is infinite only where the diameter itself is.
   const std::size_t n = hull_.size();
+  long exponent = std::numeric_limits<long>::min();
+  for (const Rational_point& p : hull_)
+    for (const Rational* q : {&p.x, &p.y})
+      if (sgn(*q) != 0) exponent = std::max(exponent, binary_exponent(*q));
+  if (exponent == std::numeric_limits<long>::min()) return 0;  // (no hull has all its vertices at the origin)
   std::vector<double> x(n), y(n);
+  Rational scaled;
+  const auto to_scaled_double = [&](const Rational& q) {
+    if (exponent >= 0)
+      mpq_div_2exp(scaled.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent));
+    else
+      mpq_mul_2exp(scaled.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-exponent));
+    return scaled.get_d();
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = hull_[i].x.get_d();
-    y[i] = hull_[i].y.get_d();
+    x[i] = to_scaled_double(hull_[i].x);
+    y[i] = to_scaled_double(hull_[i].y);
   }
   auto dist2 = [&](std::size_t a, std::size_t b) { return (x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b]); };
   auto area2 = [&](std::size_t a, std::size_t b, std::size_t c) {
@@ -123,7 +150,7 @@ double Part::diameter() const {
     while (area2(i, next, (j + 1) % n) > area2(i, next, j)) j = (j + 1) % n;
     best = std::max({best, dist2(i, j), dist2(next, j)});
   }
-  return std::sqrt(best);
+  return std::ldexp(std::sqrt(best), static_cast<int>(std::clamp(exponent, -100000L, 100000L)));
 }
 
 }  // namespace partfeed

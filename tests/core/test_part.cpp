@@ -3,6 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
 #include "partfeed/errors.h"
 #include "partfeed/part.h"
 
@@ -65,6 +69,27 @@ TEST_CASE("tiny and huge coordinates in one part work exactly", "[part]") {
   const Rational huge("1000000000000000000000000000000");
   const Part part({{0, 0}, {huge, 0}, {huge, tiny}, {0, tiny}});
   CHECK(part.area() == huge * tiny);
+}
+
+TEST_CASE("the diameter is right at any scale", "[part]") {
+  // A 3-4-5 triangle scaled by powers of ten far beyond a double's range
+  // both ways: squaring its coordinates in doubles would overflow to inf or
+  // flush to 0; the diameter is 5 times the scale, to rounding.
+  CHECK(Part(points({{0, 0}, {4, 0}, {0, 3}})).diameter() == 5);
+  for (const int power : {-400, -200, -40, 40, 160, 200, 400}) {
+    Rational scale = 1;
+    mpz_class ten_to = 1;
+    for (int k = 0; k < std::abs(power); ++k) ten_to *= 10;
+    scale = power > 0 ? Rational(ten_to) : Rational(1) / Rational(ten_to);
+    std::vector<Rational_point> triangle = points({{0, 0}, {4, 0}, {0, 3}});
+    for (Rational_point& p : triangle) p = {p.x * scale, p.y * scale};
+    const double expected = 5 * std::pow(10.0, power);  // inf beyond 1e308, 0 below 1e-324
+    INFO("scaled by 1e" << power);
+    if (std::isinf(expected) || expected == 0)
+      CHECK(Part(triangle).diameter() == expected);
+    else
+      CHECK(Part(triangle).diameter() == Approx(expected).epsilon(1e-14));
+  }
 }
 
 TEST_CASE("rejections name the problem", "[part]") {

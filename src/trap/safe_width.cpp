@@ -128,62 +128,46 @@ double farthest_behind(const Support_cone& cone) { return std::max(cone.behind_a
 // so that rounding in a cosine never lets them pass for outreached.
 constexpr double bound_room = 1 + 1e-12;
 
-// The chords of the cones that can matter. The chord through C along the
-// track reaches `level` = min(its two reaches) both ways; a cone whose every
-// chord stays shorter than that along the track, both ways (its farthest end
-// times the cosine of its direction nearest the track's), is dominated by
-// it and never sets h. Walking out from the track's direction both ways,
-// that cosine only falls, so the walk stops where even the part's farthest
-// reach would fall short: on most parts well before the half turn.
-// With `skip_outreached_cones`, a cone, or a run of them not yet walked over, is
-// passed over where a chord already found reaches farther both ways than
-// the run's farthest ends times that cosine: it never sets h either. The
-// walk starts where the chords are longest, so most runs go that way.
-void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts, Staircase& staircase,
-                Reaches& out) {
-  out.corners.clear();
-  out.curves.clear();
+// A cone found for an arc's list, with its bound on the cosine over the arc.
+struct Listed_cone {
+  std::size_t cone;
+  double bound;
+};
+
+// Walks out from the cone on the track's direction (at the range's middle)
+// both ways and calls add(k) on every cone k whose chords can set h somewhere
+// in `range`: those whose chords can reach as far as the chord along the
+// track (their farthest end times the range's bound on the cosine of their
+// direction with the track's) and, with `skip_outreached`, that no chord in
+// `staircase` (which add grows) reaches beyond both ways. Walking out from
+// the track's direction that bound only falls, so the walk stops where even
+// the part's farthest reach would fall short: on most parts well before the
+// half turn. A run of cones not yet walked over is passed over as a whole
+// where a chord found reaches farther both ways than the run's farthest ends
+// times the bound of its first cone. The walk starts where the chords are
+// longest, so most runs go that way. It ends early where add returns false.
+template <class Add>
+void walk_out(const Cone_index& index, const Orientation_range& range, bool skip_outreached, const Staircase& staircase,
+              Add add) {
   const auto& cones = index.cones;
-  const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
   const std::size_t count = cones.size();
-  if (!shortcuts.skip_far_cones) {
-    for (std::size_t k = 0; k < count; ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
-    return;
-  }
   const double farthest = index.farthest;
-  staircase.clear();
-  const auto add = [&](std::size_t k) {
-    const std::size_t corners = out.corners.size(), curves = out.curves.size();
-    add_chords(cones[k], k, cos_alpha, sin_alpha, out);
-    if (!shortcuts.skip_outreached_cones) return;
-    for (std::size_t i = corners; i < out.corners.size(); ++i) staircase.add(out.corners[i].behind, out.corners[i].ahead);
-    // (A curve enters by its low end only, the chord drop_dominated trusts
-    // too: along it the sweep evaluates R = x / (p x + q), whose rounding
-    // at the high end can exceed that of the products.)
-    for (std::size_t i = curves; i < out.curves.size(); ++i) staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
+  const std::size_t axis = interval_at(cones, -range.middle());
+  const double level = range.least_reach_along_track(cones[axis]);
+  const auto outreached = [&](double behind, double ahead, double bound) {
+    return skip_outreached && staircase.outreaches(behind * bound * bound_room, ahead * bound * bound_room);
   };
-  const auto outreached = [&](double behind, double ahead, double nearest) {
-    return shortcuts.skip_outreached_cones &&
-           staircase.outreaches(behind * nearest * bound_room, ahead * nearest * bound_room);
-  };
-  const std::size_t axis = interval_at(cones, -alpha);
-  const Support_cone& on_axis = cones[axis];
-  // (Never above the cone's farthest end, the bound the walk compares it
-  // with: on an edge seen almost edge-on, rounding can inflate the distance
-  // along the ray, and a level above the true reach would skip cones that
-  // matter.)
-  const double level = std::min({radial_distance(on_axis.ahead, -alpha), radial_distance(on_axis.behind, pi - alpha),
-                                 on_axis.farthest});
-  auto along_track = [&](const Support_cone::Unit& u) { return cos_alpha * u.x - sin_alpha * u.y; };
-  // Whether the walk goes on to a cone whose direction nearest the track's
-  // has cosine `nearest`.
-  auto goes_on = [&](double nearest) { return nearest > 0 && farthest * nearest >= level; };
-  // Whether the walk goes on to cone k; adds its chords when they can matter.
-  auto visit = [&](std::size_t k, double nearest) {
-    if (!goes_on(nearest)) return false;
+  // Whether the walk goes on to a cone whose bound is `bound`.
+  auto goes_on = [&](double bound) { return bound > 0 && farthest * bound >= level; };
+  bool stopped = false;
+  // Whether the walk goes on to cone k (with that bound); adds its chords
+  // when they can matter.
+  auto visit = [&](std::size_t k, double bound) {
+    if (!goes_on(bound)) return false;
     const Support_cone& cone = cones[k];
-    if (cone.farthest * nearest >= level && !outreached(farthest_behind(cone), farthest_ahead(cone), nearest)) add(k);
-    return true;
+    if (cone.farthest * bound >= level && !outreached(farthest_behind(cone), farthest_ahead(cone), bound))
+      stopped = !add(k);
+    return !stopped;
   };
   // The run that cone k begins (walking ahead) or ends (walking back), if
   // it is narrow enough for the cosine to fall throughout it and holds
@@ -194,31 +178,131 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
     return &run;
   };
   // Whether the walk passes over that run as a whole (where it would go on).
-  auto passes_over = [&](const Cone_index::Run* run, double nearest) {
-    return run && goes_on(nearest) && outreached(run->behind, run->ahead, nearest);
+  auto passes_over = [&](const Cone_index::Run* run, double bound) {
+    return run && goes_on(bound) && outreached(run->behind, run->ahead, bound);
   };
-  add(axis);
+  if (!add(axis)) return;
   std::size_t ahead_steps = 1;
   for (; ahead_steps < count; ++ahead_steps) {
     const std::size_t k = (axis + ahead_steps) % count;
-    const double nearest = along_track(cones[k].begin_direction);
+    const double bound = range.largest_cosine(cones[k]);
     const Cone_index::Run* run = run_from(k, true, count - ahead_steps);
-    if (passes_over(run, nearest)) {
+    if (passes_over(run, bound)) {
       ahead_steps += run->last - run->first;
       continue;
     }
-    if (!visit(k, nearest)) break;
+    if (!visit(k, bound)) break;
   }
+  if (stopped) return;
   for (std::size_t step = 1; step + ahead_steps < count; ++step) {
     const std::size_t k = (axis + count - step) % count;
-    const double nearest = along_track(cones[k].end_direction);
+    const double bound = range.largest_cosine(cones[k]);
     const Cone_index::Run* run = run_from(k, false, count - ahead_steps - step);
-    if (passes_over(run, nearest)) {
+    if (passes_over(run, bound)) {
       step += run->last - run->first;
       continue;
     }
-    if (!visit(k, nearest)) break;
+    if (!visit(k, bound)) break;
   }
+}
+
+// The arc of track orientations that holds alpha (in [-pi, pi]).
+std::size_t arc_at(double alpha) {
+  const double position = (alpha + pi) / Cone_index::arc_width;
+  return position > 0 ? std::min(Cone_index::arc_count - 1, static_cast<std::size_t>(position)) : std::size_t{0};
+}
+
+// The chords of the cones that can matter at alpha: of those listed for its
+// arc where there is a list, else of those the walk finds, the ones that the
+// chords found before them do not outreach.
+void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts, Staircase& staircase,
+                Reaches& out) {
+  out.corners.clear();
+  out.curves.clear();
+  const auto& cones = index.cones;
+  const Orientation_range orientation(alpha, 0);
+  const double cos_alpha = orientation.cos_middle(), sin_alpha = orientation.sin_middle();
+  if (!shortcuts.skip_far_cones) {
+    for (std::size_t k = 0; k < cones.size(); ++k) add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    return;
+  }
+  staircase.clear();
+  const auto add = [&](std::size_t k) {
+    const std::size_t corners = out.corners.size(), curves = out.curves.size();
+    add_chords(cones[k], k, cos_alpha, sin_alpha, out);
+    if (!shortcuts.skip_outreached_cones) return true;
+    for (std::size_t i = corners; i < out.corners.size(); ++i) staircase.add(out.corners[i].behind, out.corners[i].ahead);
+    // (A curve enters by its low end only, the chord drop_dominated trusts
+    // too: along it the sweep evaluates R = x / (p x + q), whose rounding
+    // at the high end can exceed that of the products.)
+    for (std::size_t i = curves; i < out.curves.size(); ++i) staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
+    return true;
+  };
+  if (shortcuts.list_per_arc && !index.arcs.empty()) {
+    const Cone_index::Arc& arc = index.arcs[arc_at(alpha)];
+    if (arc.listed) {
+      // (The list holds the cones that reach farthest first, so that the
+      // staircase soon outreaches most of the others.)
+      for (std::size_t i = arc.first; i < arc.last; ++i) {
+        const std::size_t k = index.arc_cones[i];
+        const Support_cone& cone = cones[k];
+        const double bound = orientation.largest_cosine(cone);
+        if (bound > 0 && !(shortcuts.skip_outreached_cones &&
+                           staircase.outreaches(farthest_behind(cone) * bound * bound_room,
+                                                farthest_ahead(cone) * bound * bound_room)))
+          add(k);
+      }
+      return;
+    }
+  }
+  walk_out(index, orientation, shortcuts.skip_outreached_cones, staircase, add);
+}
+
+// Lists the cones whose chords can set h anywhere on the arc: the walk over
+// its orientations, with a staircase of the chords at the cones' ends, each
+// at its least reach over the arc; then those that the whole staircase
+// outreaches are dropped. Cones left out are outreached by a chord at every
+// orientation of the arc, so they never set h there. Leaves the arc unlisted
+// where more than `longest_list` cones are left.
+void list_cones(Cone_index& index, std::size_t arc_index, Staircase& staircase, std::vector<Listed_cone>& found) {
+  const auto& cones = index.cones;
+  Cone_index::Arc& arc = index.arcs[arc_index];
+  arc.first = arc.last = index.arc_cones.size();
+  const Orientation_range range = Cone_index::arc_orientations(arc_index);
+  staircase.clear();
+  found.clear();
+  const auto add = [&](std::size_t k) {
+    const Support_cone& cone = cones[k];
+    found.push_back({k, range.largest_cosine(cone)});
+    const double at_begin = range.least_cosine(cone.begin_direction);
+    const double at_end = range.least_cosine(cone.end_direction);
+    if (at_begin > 0) staircase.add(cone.behind_at_begin * at_begin, cone.ahead_at_begin * at_begin);
+    if (at_end > 0) staircase.add(cone.behind_at_end * at_end, cone.ahead_at_end * at_end);
+    // (A walk that finds this many, before the staircase drops most, is
+    // seldom worth listing and would make the build slow.)
+    return found.size() <= 4 * Cone_index::longest_list;
+  };
+  walk_out(index, range, true, staircase, add);
+  if (found.size() > 4 * Cone_index::longest_list) return;
+  const auto outreached = [&](const Listed_cone& listed) {
+    const Support_cone& cone = cones[listed.cone];
+    const double bound = listed.bound * bound_room;
+    return staircase.outreaches(farthest_behind(cone) * bound, farthest_ahead(cone) * bound);
+  };
+  found.erase(std::remove_if(found.begin(), found.end(), outreached), found.end());
+  if (found.size() > Cone_index::longest_list) return;
+  // Farthest-reaching both ways first (in index order among equals).
+  const auto reach = [&](const Listed_cone& listed) {
+    const Support_cone& cone = cones[listed.cone];
+    return std::min(farthest_behind(cone), farthest_ahead(cone)) * listed.bound;
+  };
+  std::sort(found.begin(), found.end(), [&](const Listed_cone& a, const Listed_cone& b) {
+    const double ra = reach(a), rb = reach(b);
+    return ra != rb ? ra > rb : a.cone < b.cone;
+  });
+  for (const Listed_cone& listed : found) index.arc_cones.push_back(listed.cone);
+  arc.listed = true;
+  arc.last = index.arc_cones.size();
 }
 
 // A chord that another reaches farther behind C than and at least as far
@@ -296,6 +380,52 @@ struct Best {
 
 }  // namespace
 
+Orientation_range::Orientation_range(double middle, double half_width)
+    : middle_(middle),
+      cos_middle_(std::cos(middle)),
+      sin_middle_(std::sin(middle)),
+      cos_delta_(std::cos(half_width)),
+      sin_delta_(std::sin(half_width)) {}
+
+Support_cone::Unit Orientation_range::turned(const Support_cone::Unit& u) const {
+  return {cos_middle_ * u.x - sin_middle_ * u.y, sin_middle_ * u.x + cos_middle_ * u.y};
+}
+
+double Orientation_range::largest_cosine(const Support_cone& cone) const {
+  const Support_cone::Unit begin = turned(cone.begin_direction), end = turned(cone.end_direction);
+  // Narrower than a half turn, the cone holds the track's direction at the
+  // middle where its begin lies on or below the track's line and its end on
+  // or above it. Otherwise its directions over the range, its own widened by
+  // the half width, hold it only within the half width of an end; and where
+  // they do not, their cosine is largest at one of those ends.
+  if (begin.y <= 0 && end.y >= 0) return 1;
+  const auto widened = [&](const Support_cone::Unit& u) {
+    return u.x > 0 && std::fabs(u.y) <= sin_delta_ ? 1.0 : u.x * cos_delta_ + std::fabs(u.y) * sin_delta_;
+  };
+  return std::max(widened(begin), widened(end));
+}
+
+double Orientation_range::least_cosine(const Support_cone::Unit& direction) const {
+  const Support_cone::Unit u = turned(direction);
+  if (u.x < 0 && std::fabs(u.y) <= sin_delta_) return -1;
+  return u.x * cos_delta_ - std::fabs(u.y) * sin_delta_;
+}
+
+double Orientation_range::least_reach_along_track(const Support_cone& axis) const {
+  // (Never above the cone's farthest end, the bound the walk compares it
+  // with: on an edge seen almost edge-on, rounding can inflate the distance
+  // along the ray, and a level above the true reach would skip cones that
+  // matter.)
+  return std::min({radial_distance(axis.ahead, -middle_), radial_distance(axis.behind, pi - middle_), axis.farthest}) *
+         cos_delta_;
+}
+
+Orientation_range Cone_index::arc_orientations(std::size_t arc) {
+  // (A little over half the width, so that an alpha rounded into the arc
+  // lies within it.)
+  return Orientation_range(-pi + (static_cast<double>(arc) + 0.5) * arc_width, 0.5 * arc_width * (1 + 1e-9));
+}
+
 Cone_index::Cone_index(std::vector<Support_cone> all) : cones(std::move(all)) {
   for (const auto& cone : cones) farthest = std::max(farthest, cone.farthest);
   for (std::size_t first = 0; first < cones.size(); first += run_length) {
@@ -309,6 +439,11 @@ Cone_index::Cone_index(std::vector<Support_cone> all) : cones(std::move(all)) {
     run.narrow = cones[run.last].end - cones[run.first].begin < 0.5 * pi;
     runs.push_back(run);
   }
+  if (cones.empty()) return;
+  arcs.resize(arc_count);
+  Staircase staircase;
+  std::vector<Listed_cone> found;
+  for (std::size_t a = 0; a < arc_count; ++a) list_cones(*this, a, staircase, found);
 }
 
 Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_shortcuts& shortcuts) {

@@ -8,6 +8,11 @@ target_include_directories(test_safety_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)
 partfeed_add_test(test_extent_shortcut SOURCES test_extent_shortcut.cpp LIBRARIES partfeed_trap)
 target_include_directories(test_extent_shortcut PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
+# The bounds over a range of orientations that let F_safe leave cones out,
+# against sampled and exact cosines.
+partfeed_add_test(test_orientation_range SOURCES test_orientation_range.cpp trap_test_parts.cpp LIBRARIES partfeed_trap)
+target_include_directories(test_orientation_range PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # F_safe from the support cones against the sweep on seeded random parts,
 # convex and not; designs against brute force; the check against traps made
 # wrong on purpose.

@@ -82,16 +82,34 @@ TEST_CASE("F_safe lies within the sweep's bounds on a sawtooth with many vertice
 
 namespace {
 
-// F_safe at `alphas` random orientations with every shortcut on and with
-// all of them off: the same value, to the bit.
-void expect_shortcuts_change_nothing(const Part& part, Rng& rng, int alphas, const std::string& name) {
+trap_detail::Evaluation_shortcuts no_shortcuts() {
   trap_detail::Evaluation_shortcuts none;
-  none.skip_far_cones = none.skip_outreached_cones = none.drop_dominated = false;
+  none.skip_far_cones = none.skip_outreached_cones = none.drop_dominated = none.list_per_arc = false;
+  return none;
+}
+
+// The cones' lists per arc left out: every arc walked.
+trap_detail::Evaluation_shortcuts walk_only() {
+  trap_detail::Evaluation_shortcuts walk;
+  walk.list_per_arc = false;
+  return walk;
+}
+
+// F_safe at alpha with every shortcut on, with the arcs walked instead of
+// listed, and with all shortcuts off: the same value, to the bit.
+void expect_same_width(const trap_detail::Cone_index& cones, double alpha) {
+  const double all_chords = trap_detail::safe_width(cones, alpha, no_shortcuts()).width;
+  CHECK(trap_detail::safe_width(cones, alpha).width == all_chords);
+  CHECK(trap_detail::safe_width(cones, alpha, walk_only()).width == all_chords);
+}
+
+// The same at `alphas` random orientations.
+void expect_shortcuts_change_nothing(const Part& part, Rng& rng, int alphas, const std::string& name) {
   const trap_detail::Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(part)));
   for (int k = 0; k < alphas; ++k) {
     const double alpha = 2 * M_PI * uniform_unit(rng);
     INFO(name << " (" << cones.cones.size() << " cones) at alpha " << alpha / degree);
-    CHECK(trap_detail::safe_width(cones, alpha).width == trap_detail::safe_width(cones, alpha, none).width);
+    expect_same_width(cones, alpha);
   }
 }
 
@@ -121,6 +139,49 @@ TEST_CASE("runs of cones wider than a quarter turn are walked cone by cone", "[t
     const Part part(random_star_polygon(rng, 14 + uniform_below(rng, 14)));
     expect_shortcuts_change_nothing(part, rng, 100, "star part " + std::to_string(i));
   }
+}
+
+namespace {
+
+// Vertices at even steps of the parameter on the ellipse with semi-axes
+// 10^6 and 6 10^5, rounded to integers.
+std::vector<Rational_point> polygonal_ellipse(std::size_t vertices) {
+  std::vector<Rational_point> outline;
+  for (std::size_t k = 0; k < vertices; ++k) {
+    const double t = 2 * M_PI * static_cast<double>(k) / static_cast<double>(vertices);
+    outline.push_back({Rational(static_cast<long>(std::lround(1e6 * std::cos(t)))), Rational(static_cast<long>(std::lround(6e5 * std::sin(t))))});
+  }
+  return outline;
+}
+
+}  // namespace
+
+TEST_CASE("the cones listed per arc of orientations are all that F_safe needs there", "[trap][property]") {
+  // On larger parts, where a list leaves out all but a few dozen of
+  // thousands of cones: at the ends of every arc, a hair inside and outside
+  // them (an alpha that rounds into the arc must find its cones there too),
+  // and at random orientations within it. Convex parts with many vertices
+  // (polygonal ellipses) have arcs with too many cones to list, walked
+  // instead; the checks below see both kinds.
+  using trap_detail::Cone_index;
+  std::size_t listed = 0, walked = 0;
+  for (std::size_t i = 0; i < 12; ++i) {
+    Rng rng(seed + 4000 + i);
+    const std::size_t vertices = 200 + uniform_below(rng, 1800);
+    const Part part = i % 3 == 2 ? Part(polygonal_ellipse(2000 + 100 * i)) : Part(random_star_polygon(rng, vertices));
+    const Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(part)));
+    REQUIRE(cones.arcs.size() == Cone_index::arc_count);
+    for (std::size_t a = 0; a < Cone_index::arc_count; ++a) {
+      (cones.arcs[a].listed ? listed : walked) += 1;
+      const double begin = -M_PI + static_cast<double>(a) * Cone_index::arc_width;
+      INFO("part " << i << " (" << cones.cones.size() << " cones), arc " << a);
+      for (const double alpha : {begin, std::nextafter(begin, -4.0), std::nextafter(begin, 4.0), begin + 1e-12,
+                                 begin - 1e-12, begin + Cone_index::arc_width * uniform_unit(rng)})
+        expect_same_width(cones, alpha);
+    }
+  }
+  CHECK(listed > 0);
+  CHECK(walked > 0);
 }
 
 TEST_CASE("F_safe has period 180 degrees on random parts", "[trap][property]") {

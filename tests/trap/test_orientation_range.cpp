@@ -1,0 +1,129 @@
+// The bounds that let an evaluation of F_safe leave cones out (Orientation_range, safe_width.h): over a range
+// of track orientations, an upper bound on the cosine of every chord direction of a cone with the track's, a
+// lower bound on that of one direction, and a lower bound on the reaches of the chord along the track at the
+// range's middle. Each is compared with the cosines sampled over the range and the cone, and with the exact
+// extremes worked out from angles; on the cones of seeded random parts, at single orientations, over the
+// arcs whose cones Cone_index lists, and over random ranges.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "trap/angular_intervals.h"
+#include "trap/safe_width.h"
+#include "trap/star_hull.h"
+#include "trap/support_cones.h"
+#include "trap/trap_test_parts.h"
+
+using namespace partfeed;
+using namespace partfeed::test;
+using trap_detail::Cone_index;
+using trap_detail::Orientation_range;
+using trap_detail::Support_cone;
+
+namespace {
+
+constexpr std::uint64_t seed = 20261214;
+constexpr double pi = 3.14159265358979323846;
+
+// The largest cosine over the directions [low, high] (radians, high - low < 2 pi).
+double largest_cosine_between(double low, double high) {
+  if (std::floor(high / (2 * pi)) * 2 * pi >= low) return 1;  // a multiple of 2 pi lies within
+  return std::max(std::cos(low), std::cos(high));
+}
+
+// The least cosine over the directions [low, high].
+double least_cosine_between(double low, double high) { return -largest_cosine_between(low + pi, high + pi); }
+
+struct Range {
+  double middle, half_width;
+};
+
+// Ranges to try: single orientations, the arcs Cone_index lists its cones for, and random widths up to a
+// sixth of a turn.
+std::vector<Range> ranges(Rng& rng) {
+  std::vector<Range> out;
+  for (int k = 0; k < 20; ++k) out.push_back({2 * pi * uniform_unit(rng) - pi, 0.0});
+  for (std::size_t a = 0; a < Cone_index::arc_count; a += 7) {
+    const double middle = -pi + (static_cast<double>(a) + 0.5) * Cone_index::arc_width;
+    out.push_back({middle, 0.5 * Cone_index::arc_width});
+  }
+  for (int k = 0; k < 20; ++k) out.push_back({2 * pi * uniform_unit(rng) - pi, 0.5 * uniform_unit(rng)});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("an orientation range bounds the cosine of a cone's chords with the track", "[trap][property]") {
+  for (std::size_t i = 0; i < 40; ++i) {
+    Rng rng(seed + i);
+    const Trap_test_part t = trap_test_part(seed, i);
+    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+    for (const Range& r : ranges(rng)) {
+      const Orientation_range range(r.middle, r.half_width);
+      for (const Support_cone& cone : cones) {
+        // Track-frame directions: the part frame's turned by alpha.
+        const double low = cone.begin + r.middle - r.half_width, high = cone.end + r.middle + r.half_width;
+        const double bound = range.largest_cosine(cone);
+        INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", cone [" << cone.begin << ", "
+                           << cone.end << "]: bound " << bound);
+        CHECK(bound >= largest_cosine_between(low, high) - 1e-12);
+        CHECK(bound <= largest_cosine_between(low, high) + 1e-9);  // tight: exact but for rounding
+        double sampled = -1;
+        for (int a = 0; a <= 8; ++a)
+          for (int b = 0; b <= 8; ++b) {
+            const double alpha = r.middle + r.half_width * (a / 4.0 - 1);
+            sampled = std::max(sampled, std::cos(cone.begin + (cone.end - cone.begin) * b / 8.0 + alpha));
+          }
+        CHECK(bound >= sampled - 1e-12);
+      }
+    }
+  }
+}
+
+TEST_CASE("an orientation range bounds a chord direction's cosine from below", "[trap][property]") {
+  for (std::size_t i = 0; i < 40; ++i) {
+    Rng rng(seed + 100 + i);
+    const Trap_test_part t = trap_test_part(seed, i);
+    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+    for (const Range& r : ranges(rng)) {
+      const Orientation_range range(r.middle, r.half_width);
+      for (const Support_cone& cone : cones) {
+        const double beta = cone.begin;
+        const double bound = range.least_cosine(cone.begin_direction);
+        const double exact = least_cosine_between(beta + r.middle - r.half_width, beta + r.middle + r.half_width);
+        INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", direction " << beta);
+        CHECK(bound <= exact + 1e-12);
+        CHECK(bound >= exact - 1e-9);
+        for (int a = 0; a <= 8; ++a) CHECK(bound <= std::cos(beta + r.middle + r.half_width * (a / 4.0 - 1)) + 1e-12);
+      }
+    }
+  }
+}
+
+TEST_CASE("an orientation range bounds the reaches of the chord along the track at its middle", "[trap][property]") {
+  for (std::size_t i = 0; i < 40; ++i) {
+    Rng rng(seed + 200 + i);
+    const Trap_test_part t = trap_test_part(seed, i);
+    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+    for (const Range& r : ranges(rng)) {
+      const Orientation_range range(r.middle, r.half_width);
+      // The chord along the track at the middle points along -middle in the part frame.
+      const Support_cone& axis = cones[trap_detail::interval_at(cones, -r.middle)];
+      const double ahead = trap_detail::radial_distance(axis.ahead, -r.middle);
+      const double behind = trap_detail::radial_distance(axis.behind, pi - r.middle);
+      const double level = range.least_reach_along_track(axis);
+      INFO(t.description << ", range " << r.middle << " +- " << r.half_width);
+      CHECK(level >= 0);
+      // Turned by t, the chord lies at t to the track: both reaches shrink by cos t.
+      for (int a = 0; a <= 8; ++a) {
+        const double turn = std::cos(r.half_width * (a / 4.0 - 1));
+        CHECK(level <= ahead * turn * (1 + 1e-12));
+        CHECK(level <= behind * turn * (1 + 1e-12));
+      }
+      CHECK(level >= std::min(ahead, behind) * std::cos(r.half_width) * (1 - 1e-9));  // no looser than that
+    }
+  }
+}

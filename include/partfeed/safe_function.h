@@ -79,15 +79,18 @@ struct Safe_piece {
 
 class PARTFEED_API Safe_function {
  public:
-  // Builds the star hull and its support cones: O(n log n) for parts whose
-  // rays from C cross the boundary a bounded number of times. Copies what it
-  // needs from `part`. Throws nothing but std::bad_alloc for any valid Part
-  // (std::logic_error only on an internal inconsistency).
+  // Builds the star hull and its support cones, and lists for each arc of
+  // 4 degrees of alpha the few cones that can bound F_safe there: O(n log n)
+  // for parts whose rays from C cross the boundary a bounded number of
+  // times. Copies what it needs from `part`. Throws nothing but
+  // std::bad_alloc for any valid Part (std::logic_error only on an internal
+  // inconsistency).
   explicit Safe_function(const Part& part);
 
   // F_safe at alpha (degrees, any finite value, taken mod 360) and what
-  // bounds it: O(n log n). Throws std::invalid_argument for a non-finite alpha;
-  // operator() likewise.
+  // bounds it: O(n log n) at worst, far less on most parts (4 us at 10^3
+  // vertices and 34 us at 10^5 on the benchmark's stars, docs/PERFORMANCE.md).
+  // Throws std::invalid_argument for a non-finite alpha; operator() likewise.
   Safe_value at(double alpha_degrees) const;
   // F_safe alone, the same value as at(alpha).width without naming the
   // bound (which costs a pass over the convex hull).

@@ -54,76 +54,73 @@ std::vector<Range> ranges(Rng& rng) {
   return out;
 }
 
+// Calls check(part, its cones, range, its Orientation_range) for 40 seeded random parts and each of their
+// ranges (drawn from the random stream `stream`).
+template <class Check>
+void on_random_parts(std::uint64_t stream, Check check) {
+  for (std::size_t i = 0; i < 40; ++i) {
+    Rng rng(seed + stream + i);
+    const Trap_test_part t = trap_test_part(seed, i);
+    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
+    for (const Range& r : ranges(rng)) check(t, cones, r, Orientation_range(r.middle, r.half_width));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("an orientation range bounds the cosine of a cone's chords with the track", "[trap][property]") {
-  for (std::size_t i = 0; i < 40; ++i) {
-    Rng rng(seed + i);
-    const Trap_test_part t = trap_test_part(seed, i);
-    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
-    for (const Range& r : ranges(rng)) {
-      const Orientation_range range(r.middle, r.half_width);
-      for (const Support_cone& cone : cones) {
-        // Track-frame directions: the part frame's turned by alpha.
-        const double low = cone.begin + r.middle - r.half_width, high = cone.end + r.middle + r.half_width;
-        const double bound = range.largest_cosine(cone);
-        INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", cone [" << cone.begin << ", "
-                           << cone.end << "]: bound " << bound);
-        CHECK(bound >= largest_cosine_between(low, high) - 1e-12);
-        CHECK(bound <= largest_cosine_between(low, high) + 1e-9);  // tight: exact but for rounding
-        double sampled = -1;
-        for (int a = 0; a <= 8; ++a)
-          for (int b = 0; b <= 8; ++b) {
-            const double alpha = r.middle + r.half_width * (a / 4.0 - 1);
-            sampled = std::max(sampled, std::cos(cone.begin + (cone.end - cone.begin) * b / 8.0 + alpha));
-          }
-        CHECK(bound >= sampled - 1e-12);
-      }
+  on_random_parts(0, [](const Trap_test_part& t, const std::vector<Support_cone>& cones, const Range& r,
+                        const Orientation_range& range) {
+    for (const Support_cone& cone : cones) {
+      // Track-frame directions: the part frame's turned by alpha.
+      const double low = cone.begin + r.middle - r.half_width, high = cone.end + r.middle + r.half_width;
+      const double bound = range.largest_cosine(cone);
+      INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", cone [" << cone.begin << ", "
+                         << cone.end << "]: bound " << bound);
+      CHECK(bound >= largest_cosine_between(low, high) - 1e-12);
+      CHECK(bound <= largest_cosine_between(low, high) + 1e-9);  // tight: exact but for rounding
+      double sampled = -1;
+      for (int a = 0; a <= 8; ++a)
+        for (int b = 0; b <= 8; ++b) {
+          const double alpha = r.middle + r.half_width * (a / 4.0 - 1);
+          sampled = std::max(sampled, std::cos(cone.begin + (cone.end - cone.begin) * b / 8.0 + alpha));
+        }
+      CHECK(bound >= sampled - 1e-12);
     }
-  }
+  });
 }
 
 TEST_CASE("an orientation range bounds a chord direction's cosine from below", "[trap][property]") {
-  for (std::size_t i = 0; i < 40; ++i) {
-    Rng rng(seed + 100 + i);
-    const Trap_test_part t = trap_test_part(seed, i);
-    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
-    for (const Range& r : ranges(rng)) {
-      const Orientation_range range(r.middle, r.half_width);
-      for (const Support_cone& cone : cones) {
-        const double beta = cone.begin;
-        const double bound = range.least_cosine(cone.begin_direction);
-        const double exact = least_cosine_between(beta + r.middle - r.half_width, beta + r.middle + r.half_width);
-        INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", direction " << beta);
-        CHECK(bound <= exact + 1e-12);
-        CHECK(bound >= exact - 1e-9);
-        for (int a = 0; a <= 8; ++a) CHECK(bound <= std::cos(beta + r.middle + r.half_width * (a / 4.0 - 1)) + 1e-12);
-      }
+  on_random_parts(100, [](const Trap_test_part& t, const std::vector<Support_cone>& cones, const Range& r,
+                          const Orientation_range& range) {
+    for (const Support_cone& cone : cones) {
+      const double beta = cone.begin;
+      const double bound = range.least_cosine(cone.begin_direction);
+      const double exact = least_cosine_between(beta + r.middle - r.half_width, beta + r.middle + r.half_width);
+      INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", direction " << beta);
+      CHECK(bound <= exact + 1e-12);
+      CHECK(bound >= exact - 1e-9);
+      for (int a = 0; a <= 8; ++a) CHECK(bound <= std::cos(beta + r.middle + r.half_width * (a / 4.0 - 1)) + 1e-12);
     }
-  }
+  });
 }
 
 TEST_CASE("an orientation range bounds the reaches of the chord along the track at its middle", "[trap][property]") {
-  for (std::size_t i = 0; i < 40; ++i) {
-    Rng rng(seed + 200 + i);
-    const Trap_test_part t = trap_test_part(seed, i);
-    const std::vector<Support_cone> cones = trap_detail::support_cones(trap_detail::build_star_hull(t.part));
-    for (const Range& r : ranges(rng)) {
-      const Orientation_range range(r.middle, r.half_width);
-      // The chord along the track at the middle points along -middle in the part frame.
-      const Support_cone& axis = cones[trap_detail::interval_at(cones, -r.middle)];
-      const double ahead = trap_detail::radial_distance(axis.ahead, -r.middle);
-      const double behind = trap_detail::radial_distance(axis.behind, pi - r.middle);
-      const double level = range.least_reach_along_track(axis);
-      INFO(t.description << ", range " << r.middle << " +- " << r.half_width);
-      CHECK(level >= 0);
-      // Turned by t, the chord lies at t to the track: both reaches shrink by cos t.
-      for (int a = 0; a <= 8; ++a) {
-        const double turn = std::cos(r.half_width * (a / 4.0 - 1));
-        CHECK(level <= ahead * turn * (1 + 1e-12));
-        CHECK(level <= behind * turn * (1 + 1e-12));
-      }
-      CHECK(level >= std::min(ahead, behind) * std::cos(r.half_width) * (1 - 1e-9));  // no looser than that
+  on_random_parts(200, [](const Trap_test_part& t, const std::vector<Support_cone>& cones, const Range& r,
+                          const Orientation_range& range) {
+    // The chord along the track at the middle points along -middle in the part frame.
+    const Support_cone& axis = cones[trap_detail::interval_at(cones, -r.middle)];
+    const double ahead = trap_detail::radial_distance(axis.ahead, -r.middle);
+    const double behind = trap_detail::radial_distance(axis.behind, pi - r.middle);
+    const double level = range.least_reach_along_track(axis);
+    INFO(t.description << ", range " << r.middle << " +- " << r.half_width);
+    CHECK(level >= 0);
+    // Turned by t, the chord lies at t to the track: both reaches shrink by cos t.
+    for (int a = 0; a <= 8; ++a) {
+      const double turn = std::cos(r.half_width * (a / 4.0 - 1));
+      CHECK(level <= ahead * turn * (1 + 1e-12));
+      CHECK(level <= behind * turn * (1 + 1e-12));
     }
-  }
+    CHECK(level >= std::min(ahead, behind) * std::cos(r.half_width) * (1 - 1e-9));  // no looser than that
+  });
 }

@@ -136,16 +136,20 @@ struct Listed_cone {
 
 // Walks out from the cone on the track's direction (at the range's middle)
 // both ways and calls add(k) on every cone k whose chords can set h somewhere
-// in `range`: those whose chords can reach as far as the chord along the
-// track (their farthest end times the range's bound on the cosine of their
-// direction with the track's) and, with `skip_outreached`, that no chord in
-// `staircase` (which add grows) reaches beyond both ways. Walking out from
-// the track's direction that bound only falls, so the walk stops where even
-// the part's farthest reach would fall short: on most parts well before the
-// half turn. A run of cones not yet walked over is passed over as a whole
-// where a chord found reaches farther both ways than the run's farthest ends
-// times the bound of its first cone. The walk starts where the chords are
-// longest, so most runs go that way. It ends early where add returns false.
+// in `range`: those whose chords can reach as far, both ways, as the level
+// (a chord of the cone on the track's direction reaches that far: their
+// farthest end times the range's bound on the cosine of their direction
+// with the track's) and, with `skip_outreached`, that no chord in
+// `staircase` (which add grows) reaches beyond both ways. Each way, the walk
+// stops at the first cone whose bound times the part's farthest reach falls
+// short of the level: the directions of every cone beyond it, up to where
+// the other way stopped, lie farther from the track's than that cone's or
+// the other stopping cone's, so they fall short too. On most parts that is
+// well before the half turn. A run of cones not yet walked over is passed
+// over as a whole where a chord found reaches farther both ways than the
+// run's farthest ends times the run's bound. The walk starts where the
+// chords are longest, so most runs go that way. It ends early where add
+// returns false.
 template <class Add>
 void walk_out(const Cone_index& index, const Orientation_range& range, bool skip_outreached, const Staircase& staircase,
               Add add) {
@@ -153,7 +157,8 @@ void walk_out(const Cone_index& index, const Orientation_range& range, bool skip
   const std::size_t count = cones.size();
   const double farthest = index.farthest;
   const std::size_t axis = interval_at(cones, -range.middle());
-  const double level = range.least_reach_along_track(cones[axis]);
+  const Orientation_range::Reaches on_axis = range.least_reaches(cones[axis]);
+  const double level = std::min(on_axis.behind, on_axis.ahead);
   const auto outreached = [&](double behind, double ahead, double bound) {
     return skip_outreached && staircase.outreaches(behind * bound * bound_room, ahead * bound * bound_room);
   };
@@ -177,9 +182,17 @@ void walk_out(const Cone_index& index, const Orientation_range& range, bool skip
     if ((ahead ? run.first : run.last) != k || !run.narrow || run.last - run.first + 1 > unwalked) return nullptr;
     return &run;
   };
-  // Whether the walk passes over that run as a whole (where it would go on).
+  // Whether the walk passes over that run as a whole (where it would go on
+  // to the cone with bound `bound`). The run's bound is the larger of its
+  // first and last cones': narrower than a quarter turn (plus the range) and
+  // not holding the track's direction, the run's directions have their
+  // largest cosine at one of its ends, or are within the half width of the
+  // track's direction at one of them. (Not its first cone's alone: with the
+  // range's width, a walk can pass the half turn, where the cosine rises.)
   auto passes_over = [&](const Cone_index::Run* run, double bound) {
-    return run && goes_on(bound) && outreached(run->behind, run->ahead, bound);
+    if (!run || !goes_on(bound)) return false;
+    const double run_bound = std::max(range.largest_cosine(cones[run->first]), range.largest_cosine(cones[run->last]));
+    return outreached(run->behind, run->ahead, run_bound);
   };
   if (!add(axis)) return;
   std::size_t ahead_steps = 1;
@@ -259,11 +272,13 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
 }
 
 // Lists the cones whose chords can set h anywhere on the arc: the walk over
-// its orientations, with a staircase of the chords at the cones' ends, each
-// at its least reach over the arc; then those that the whole staircase
-// outreaches are dropped. Cones left out are outreached by a chord at every
-// orientation of the arc, so they never set h there. Leaves the arc unlisted
-// where more than `longest_list` cones are left.
+// its orientations, with a staircase of each found cone's least reaches over
+// the arc (a chord every evaluation there sees at least that long); then
+// those that the whole staircase outreaches are dropped. A cone left out is
+// outreached, at every orientation of the arc, by a chord that the
+// evaluation sees (from a cone listed, or from one itself outreached), so it
+// never sets h there. Leaves the arc unlisted where more than
+// `longest_list` cones are left.
 void list_cones(Cone_index& index, std::size_t arc_index, Staircase& staircase, std::vector<Listed_cone>& found) {
   const auto& cones = index.cones;
   Cone_index::Arc& arc = index.arcs[arc_index];
@@ -274,10 +289,8 @@ void list_cones(Cone_index& index, std::size_t arc_index, Staircase& staircase, 
   const auto add = [&](std::size_t k) {
     const Support_cone& cone = cones[k];
     found.push_back({k, range.largest_cosine(cone)});
-    const double at_begin = range.least_cosine(cone.begin_direction);
-    const double at_end = range.least_cosine(cone.end_direction);
-    if (at_begin > 0) staircase.add(cone.behind_at_begin * at_begin, cone.ahead_at_begin * at_begin);
-    if (at_end > 0) staircase.add(cone.behind_at_end * at_end, cone.ahead_at_end * at_end);
+    const Orientation_range::Reaches least = range.least_reaches(cone);
+    if (least.behind > 0 && least.ahead > 0) staircase.add(least.behind, least.ahead);
     // (A walk that finds this many, before the staircase drops most, is
     // seldom worth listing and would make the build slow.)
     return found.size() <= 4 * Cone_index::longest_list;
@@ -411,13 +424,24 @@ double Orientation_range::least_cosine(const Support_cone::Unit& direction) cons
   return u.x * cos_delta_ - std::fabs(u.y) * sin_delta_;
 }
 
-double Orientation_range::least_reach_along_track(const Support_cone& axis) const {
-  // (Never above the cone's farthest end, the bound the walk compares it
-  // with: on an edge seen almost edge-on, rounding can inflate the distance
-  // along the ray, and a level above the true reach would skip cones that
-  // matter.)
-  return std::min({radial_distance(axis.ahead, -middle_), radial_distance(axis.behind, pi - middle_), axis.farthest}) *
-         cos_delta_;
+Orientation_range::Reaches Orientation_range::least_reaches(const Support_cone& cone) const {
+  // An evaluation turns the cone's chords at its ends and takes their
+  // reaches from products: as a corner (the larger of each, both ways) or
+  // as a curve, whose low end is the end chord with the smaller rear reach,
+  // and so the larger front one. Either way it sees a chord reaching at
+  // least the smaller of the two ends' rear reaches behind C and the larger
+  // of their front reaches ahead of it. (Not the distance from C to the star
+  // hull along the track: on an edge seen almost edge-on that is badly
+  // conditioned, and came out above what the evaluation saw. Nor a curve's
+  // high end, whose front reach the evaluation computes from the curve's
+  // formula, which can fall short of the product.)
+  const double at_begin = least_cosine(cone.begin_direction), at_end = least_cosine(cone.end_direction);
+  if (!(at_begin > 0) || !(at_end > 0)) return {0, 0};
+  // (Less the rounding of the cosines, a few units in the last place of 1,
+  // times the distance: the evaluation's own cosines may round lower.)
+  const double rounding = 4e-16 * cone.farthest;
+  return {std::max(0.0, std::min(cone.behind_at_begin * at_begin, cone.behind_at_end * at_end) - rounding),
+          std::max(0.0, std::max(cone.ahead_at_begin * at_begin, cone.ahead_at_end * at_end) - rounding)};
 }
 
 Orientation_range Cone_index::arc_orientations(std::size_t arc) {

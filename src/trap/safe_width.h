@@ -61,10 +61,13 @@ class Orientation_range {
   // At most the cosine of the chord direction `direction` (part frame) over
   // the range.
   double least_cosine(const Support_cone::Unit& direction) const;
-  // At most either reach along the track, over the range, of the chord
-  // through C that lies along the track at the middle; `axis` is the cone
-  // that holds that chord.
-  double least_reach_along_track(const Support_cone& axis) const;
+  // At every orientation of the range, an evaluation sees among `cone`'s
+  // chords one that reaches at least this far behind C and ahead of it
+  // (0 both ways where the cone's end chords can turn away from the track).
+  struct Reaches {
+    double behind = 0, ahead = 0;
+  };
+  Reaches least_reaches(const Support_cone& cone) const;
 
  private:
   Support_cone::Unit turned(const Support_cone::Unit& direction) const;  // into the track frame at the middle

@@ -17,7 +17,7 @@ target_include_directories(test_orientation_range PRIVATE ${PROJECT_SOURCE_DIR}/
 # convex and not; designs against brute force; the check against traps made
 # wrong on purpose.
 partfeed_add_test(test_trap_properties SOURCES test_safe_function_properties.cpp test_trap_design_properties.cpp
-  trap_test_parts.cpp LIBRARIES partfeed_trap)
+  trap_test_parts.cpp LIBRARIES partfeed_trap partfeed_io)
 target_include_directories(test_trap_properties PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Unit tests on known parts: safe widths by hand, the example parts' designs.

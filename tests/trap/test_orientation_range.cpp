@@ -1,9 +1,9 @@
 // The bounds that let an evaluation of F_safe leave cones out (Orientation_range, safe_width.h): over a range
 // of track orientations, an upper bound on the cosine of every chord direction of a cone with the track's, a
-// lower bound on that of one direction, and a lower bound on the reaches of the chord along the track at the
-// range's middle. Each is compared with the cosines sampled over the range and the cone, and with the exact
-// extremes worked out from angles; on the cones of seeded random parts, at single orientations, over the
-// arcs whose cones Cone_index lists, and over random ranges.
+// lower bound on that of one direction, and lower bounds on the reaches of a chord that an evaluation sees
+// among a cone's chords. Each is compared with the cosines and reaches sampled over the range and the cone,
+// and with the exact extremes worked out from angles; on the cones of seeded random parts, at single
+// orientations, over the arcs whose cones Cone_index lists, and over random ranges.
 
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,6 @@
 #include <cmath>
 #include <vector>
 
-#include "trap/angular_intervals.h"
 #include "trap/safe_width.h"
 #include "trap/star_hull.h"
 #include "trap/support_cones.h"
@@ -105,22 +104,39 @@ TEST_CASE("an orientation range bounds a chord direction's cosine from below", "
   });
 }
 
-TEST_CASE("an orientation range bounds the reaches of the chord along the track at its middle", "[trap][property]") {
+TEST_CASE("an orientation range bounds the reaches an evaluation sees among a cone's chords", "[trap][property]") {
+  // An evaluation turns the cone's end chords by alpha and takes their reaches as products (the distance
+  // from C times the cosine): as a corner, the larger of each, or as a curve, whose low end is the end with
+  // the smaller rear reach and the larger front one. Either way it sees a chord reaching at least the
+  // smaller of the two ends' rear reaches and the larger of their front reaches, which least_reaches must
+  // not exceed anywhere in the range.
   on_random_parts(200, [](const Trap_test_part& t, const std::vector<Support_cone>& cones, const Range& r,
                           const Orientation_range& range) {
-    // The chord along the track at the middle points along -middle in the part frame.
-    const Support_cone& axis = cones[trap_detail::interval_at(cones, -r.middle)];
-    const double ahead = trap_detail::radial_distance(axis.ahead, -r.middle);
-    const double behind = trap_detail::radial_distance(axis.behind, pi - r.middle);
-    const double level = range.least_reach_along_track(axis);
-    INFO(t.description << ", range " << r.middle << " +- " << r.half_width);
-    CHECK(level >= 0);
-    // Turned by t, the chord lies at t to the track: both reaches shrink by cos t.
-    for (int a = 0; a <= 8; ++a) {
-      const double turn = std::cos(r.half_width * (a / 4.0 - 1));
-      CHECK(level <= ahead * turn * (1 + 1e-12));
-      CHECK(level <= behind * turn * (1 + 1e-12));
+    for (const Support_cone& cone : cones) {
+      const Orientation_range::Reaches least = range.least_reaches(cone);
+      INFO(t.description << ", range " << r.middle << " +- " << r.half_width << ", cone [" << cone.begin << ", "
+                         << cone.end << "]: least " << least.behind << ", " << least.ahead);
+      // As the evaluation computes them: the end's unit direction turned by alpha.
+      const auto on_track = [&](const Support_cone::Unit& direction, double distance, double alpha) {
+        return distance * (std::cos(alpha) * direction.x - std::sin(alpha) * direction.y);
+      };
+      // (0 both ways claims nothing.)
+      for (int a = 0; a <= 8 && (least.behind > 0 || least.ahead > 0); ++a) {
+        const double alpha = r.middle + r.half_width * (a / 4.0 - 1);
+        const double behind = std::min(on_track(cone.begin_direction, cone.behind_at_begin, alpha),
+                                       on_track(cone.end_direction, cone.behind_at_end, alpha));
+        const double ahead = std::max(on_track(cone.begin_direction, cone.ahead_at_begin, alpha),
+                                      on_track(cone.end_direction, cone.ahead_at_end, alpha));
+        CHECK(least.behind <= behind);
+        CHECK(least.ahead <= ahead);
+      }
+      // And no looser than the ends' least cosines over the range give.
+      const double at_begin = least_cosine_between(cone.begin + r.middle - r.half_width, cone.begin + r.middle + r.half_width);
+      const double at_end = least_cosine_between(cone.end + r.middle - r.half_width, cone.end + r.middle + r.half_width);
+      if (at_begin > 1e-9 && at_end > 1e-9) {
+        CHECK(least.behind >= std::min(cone.behind_at_begin * at_begin, cone.behind_at_end * at_end) * (1 - 1e-9));
+        CHECK(least.ahead >= std::max(cone.ahead_at_begin * at_begin, cone.ahead_at_end * at_end) * (1 - 1e-9));
+      }
     }
-    CHECK(level >= std::min(ahead, behind) * std::cos(r.half_width) * (1 - 1e-9));  // no looser than that
   });
 }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "partfeed/part_reader.h"
 #include "partfeed/safe_function.h"
 #include "trap/safe_width.h"
 #include "trap/star_hull.h"
@@ -182,6 +183,35 @@ TEST_CASE("the cones listed per arc of orientations are all that F_safe needs th
   }
   CHECK(listed > 0);
   CHECK(walked > 0);
+}
+
+TEST_CASE("parts seen almost edge-on along the track keep every chord that sets F_safe", "[trap][property]") {
+  // Two counterexamples a review built. On both the distance from C to the star hull along the track is
+  // badly conditioned (an edge seen almost edge-on) and rounding put it above the reaches the evaluation
+  // computes: taken as the level below which cones are left out, it left out the cone that sets F_safe.
+  // A needle along the track at the end of an arc (the list for arc 45 lacked the cone falling backward;
+  // 999390827001731.62 instead of 999390827001914.12 at alpha = 4 degrees less one ulp), and vertices on
+  // multiples of 2 degrees with the track on a cone's boundary (the walk, a few units in the last place).
+  // Checked at those orientations, a few units in the last place either side, and across their arcs.
+  struct Case {
+    const char* file;
+    double alpha;
+  };
+  for (const Case& c : {Case{"needle_on_arc_end.json", 0.069813170078773218},
+                        Case{"walk_level_ill_conditioned.json", 1.0471975511963785}}) {
+    const Part part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + c.file);
+    const trap_detail::Cone_index cones(trap_detail::support_cones(trap_detail::build_star_hull(part)));
+    double alpha = c.alpha;
+    for (int k = 0; k < 8; ++k) alpha = std::nextafter(alpha, -4.0);
+    for (int k = 0; k < 17; ++k, alpha = std::nextafter(alpha, 4.0)) {
+      INFO(c.file << " at alpha " << alpha);
+      expect_same_width(cones, alpha);
+    }
+    for (int k = -200; k <= 200; ++k) {
+      INFO(c.file << " at alpha " << c.alpha + k * 1e-4);
+      expect_same_width(cones, c.alpha + k * 1e-4);
+    }
+  }
 }
 
 TEST_CASE("F_safe has period 180 degrees on random parts", "[trap][property]") {

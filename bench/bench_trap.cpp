@@ -174,8 +174,8 @@ int main(int argc, char** argv) {
   if (totals.machine_was_busy())
     out << "- **Busy machine**: the timed runs took " << static_cast<int>(totals.excess_percent())
         << "% more wall-clock time than processor time; the figures are inflated.\n";
-  out << "\nColumns: *build* is `Safe_function`'s constructor (exact star hull, support cones); *F_safe* one "
-         "evaluation at one orientation; *table* its "
+  out << "\nColumns: *build* is `Safe_function`'s constructor (exact star hull, support cones, the cones listed "
+         "per arc of orientations); *F_safe* one evaluation at one orientation; *table* its "
       << Safe_function::sample_count
       << " samples over half a turn (built once, on the first design); *design* `design_guillotine_trap` with "
          "the table built (the search, then the brute-force check of every stable orientation); *whole* = build + "

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <string>
 #include <utility>
 #include <vector>
@@ -175,10 +176,12 @@ TEST_CASE("the cones listed per arc of orientations are all that F_safe needs th
     for (std::size_t a = 0; a < Cone_index::arc_count; ++a) {
       (cones.arcs[a].listed ? listed : walked) += 1;
       const double begin = -M_PI + static_cast<double>(a) * Cone_index::arc_width;
-      INFO("part " << i << " (" << cones.cones.size() << " cones), arc " << a);
       for (const double alpha : {begin, std::nextafter(begin, -4.0), std::nextafter(begin, 4.0), begin + 1e-12,
-                                 begin - 1e-12, begin + Cone_index::arc_width * uniform_unit(rng)})
+                                 begin - 1e-12, begin + Cone_index::arc_width * uniform_unit(rng)}) {
+        INFO("part " << i << " (" << cones.cones.size() << " cones), arc " << a << ", alpha " << std::setprecision(17)
+                      << alpha);
         expect_same_width(cones, alpha);
+      }
     }
   }
   CHECK(listed > 0);
@@ -204,11 +207,11 @@ TEST_CASE("parts seen almost edge-on along the track keep every chord that sets 
     double alpha = c.alpha;
     for (int k = 0; k < 8; ++k) alpha = std::nextafter(alpha, -4.0);
     for (int k = 0; k < 17; ++k, alpha = std::nextafter(alpha, 4.0)) {
-      INFO(c.file << " at alpha " << alpha);
+      INFO(c.file << " at alpha " << std::setprecision(17) << alpha);
       expect_same_width(cones, alpha);
     }
     for (int k = -200; k <= 200; ++k) {
-      INFO(c.file << " at alpha " << c.alpha + k * 1e-4);
+      INFO(c.file << " at alpha " << std::setprecision(17) << c.alpha + k * 1e-4);
       expect_same_width(cones, c.alpha + k * 1e-4);
     }
   }

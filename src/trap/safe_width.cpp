@@ -128,6 +128,16 @@ double farthest_behind(const Support_cone& cone) { return std::max(cone.behind_a
 // so that rounding in a cosine never lets them pass for outreached.
 constexpr double bound_room = 1 + 1e-12;
 
+// Whether a chord in `staircase` reaches beyond every chord whose ends lie
+// at most (behind, ahead) from C and whose direction's cosine with the
+// track's is at most `bound`: one cone (its farthest ends) or a run of them.
+bool outreaches_all(const Staircase& staircase, double behind, double ahead, double bound) {
+  return staircase.outreaches(behind * bound * bound_room, ahead * bound * bound_room);
+}
+bool outreaches_cone(const Staircase& staircase, const Support_cone& cone, double bound) {
+  return outreaches_all(staircase, farthest_behind(cone), farthest_ahead(cone), bound);
+}
+
 // A cone found for an arc's list, with its bound on the cosine over the arc.
 struct Listed_cone {
   std::size_t cone;
@@ -159,9 +169,6 @@ void walk_out(const Cone_index& index, const Orientation_range& range, bool skip
   const std::size_t axis = interval_at(cones, -range.middle());
   const Orientation_range::Reaches on_axis = range.least_reaches(cones[axis]);
   const double level = std::min(on_axis.behind, on_axis.ahead);
-  const auto outreached = [&](double behind, double ahead, double bound) {
-    return skip_outreached && staircase.outreaches(behind * bound * bound_room, ahead * bound * bound_room);
-  };
   // Whether the walk goes on to a cone whose bound is `bound`.
   auto goes_on = [&](double bound) { return bound > 0 && farthest * bound >= level; };
   bool stopped = false;
@@ -170,7 +177,7 @@ void walk_out(const Cone_index& index, const Orientation_range& range, bool skip
   auto visit = [&](std::size_t k, double bound) {
     if (!goes_on(bound)) return false;
     const Support_cone& cone = cones[k];
-    if (cone.farthest * bound >= level && !outreached(farthest_behind(cone), farthest_ahead(cone), bound))
+    if (cone.farthest * bound >= level && !(skip_outreached && outreaches_cone(staircase, cone, bound)))
       stopped = !add(k);
     return !stopped;
   };
@@ -192,7 +199,7 @@ void walk_out(const Cone_index& index, const Orientation_range& range, bool skip
   auto passes_over = [&](const Cone_index::Run* run, double bound) {
     if (!run || !goes_on(bound)) return false;
     const double run_bound = std::max(range.largest_cosine(cones[run->first]), range.largest_cosine(cones[run->last]));
-    return outreached(run->behind, run->ahead, run_bound);
+    return skip_outreached && outreaches_all(staircase, run->behind, run->ahead, run_bound);
   };
   if (!add(axis)) return;
   std::size_t ahead_steps = 1;
@@ -260,10 +267,7 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
         const std::size_t k = index.arc_cones[i];
         const Support_cone& cone = cones[k];
         const double bound = orientation.largest_cosine(cone);
-        if (bound > 0 && !(shortcuts.skip_outreached_cones &&
-                           staircase.outreaches(farthest_behind(cone) * bound * bound_room,
-                                                farthest_ahead(cone) * bound * bound_room)))
-          add(k);
+        if (bound > 0 && !(shortcuts.skip_outreached_cones && outreaches_cone(staircase, cone, bound))) add(k);
       }
       return;
     }
@@ -281,6 +285,9 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
 // `longest_list` cones are left.
 void list_cones(Cone_index& index, std::size_t arc_index, Staircase& staircase, std::vector<Listed_cone>& found) {
   const auto& cones = index.cones;
+  // (A walk that finds this many, before the staircase drops most, is
+  // seldom worth listing and would make the build slow.)
+  constexpr std::size_t longest_walk = 4 * Cone_index::longest_list;
   Cone_index::Arc& arc = index.arcs[arc_index];
   arc.first = arc.last = index.arc_cones.size();
   const Orientation_range range = Cone_index::arc_orientations(arc_index);
@@ -291,18 +298,15 @@ void list_cones(Cone_index& index, std::size_t arc_index, Staircase& staircase, 
     found.push_back({k, range.largest_cosine(cone)});
     const Orientation_range::Reaches least = range.least_reaches(cone);
     if (least.behind > 0 && least.ahead > 0) staircase.add(least.behind, least.ahead);
-    // (A walk that finds this many, before the staircase drops most, is
-    // seldom worth listing and would make the build slow.)
-    return found.size() <= 4 * Cone_index::longest_list;
+    return found.size() <= longest_walk;
   };
   walk_out(index, range, true, staircase, add);
-  if (found.size() > 4 * Cone_index::longest_list) return;
-  const auto outreached = [&](const Listed_cone& listed) {
-    const Support_cone& cone = cones[listed.cone];
-    const double bound = listed.bound * bound_room;
-    return staircase.outreaches(farthest_behind(cone) * bound, farthest_ahead(cone) * bound);
-  };
-  found.erase(std::remove_if(found.begin(), found.end(), outreached), found.end());
+  if (found.size() > longest_walk) return;
+  found.erase(std::remove_if(found.begin(), found.end(),
+                             [&](const Listed_cone& listed) {
+                               return outreaches_cone(staircase, cones[listed.cone], listed.bound);
+                             }),
+              found.end());
   if (found.size() > Cone_index::longest_list) return;
   // Farthest-reaching both ways first (in index order among equals).
   const auto reach = [&](const Listed_cone& listed) {

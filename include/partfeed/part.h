@@ -51,7 +51,9 @@ class PARTFEED_API Part {
   bool input_was_clockwise() const { return input_was_clockwise_; }
   std::size_t removed_vertex_count() const { return removed_vertex_count_; }
   // Largest distance between two vertices, in input units, computed in
-  // doubles over the hull: for drawing scales and defaults, not decisions.
+  // doubles over the hull (at any scale: infinite only where the diameter
+  // itself exceeds a double's range): for drawing scales, defaults and
+  // size-relative tolerances, not exact decisions.
   double diameter() const;
 
  private:

@@ -116,7 +116,9 @@ long binary_exponent(const Rational& q) {
 }  // namespace
 
 double Part::diameter() const {
-  // Rotating calipers over the hull, in doubles: the value only scales drawings.
+  // Rotating calipers over the hull, in doubles: the value scales drawings and
+  // sets size-relative thresholds (trap design's tie resolution and its
+  // proportion limit), never an exact decision.
   // The coordinates are first divided by a power of two (exactly) that brings
   // the largest near 1, so that their squares stay finite and normal at any
   // scale (coordinates beyond a double's range included); the result is

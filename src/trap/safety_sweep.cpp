@@ -783,6 +783,63 @@ void Sweep_model::frame_pairs(const std::array<double, 2>& m, std::vector<std::a
   }
 }
 
+Pair Sweep_model::segment_pair(double psi, const Vec& m) const {
+  const Vec u = unit_at(psi);
+  return line_pair(reach_at(psi, u), reach_at(psi + pi, neg(u)), dot(u, m));
+}
+
+// Between consecutive samples each end of the support segment moves along one edge, so its reach along m
+// is a + b tan(psi - c): L and R are monotone, and where they move oppositely L + R can have its least
+// value strictly inside the piece. There t + M(t) can have a minimum that no sample's L marks, with unsafe
+// placements around it that are shorter than a step. Each such piece that could hold an unsafe placement
+// is searched (golden section) for its least L + R, and a placement is put at its L. A piece can hold one
+// only if both its least L + R, at least min L + min R, and t + M(t) over its L range, at least min L plus
+// the samples' largest R at L >= max L, fall below the width.
+void Sweep_model::add_least_sum_placements(const Vec& m, const std::vector<Pair>& samples,
+                                           const std::vector<Pair>& corners, double width, double tolerance,
+                                           std::vector<double>& ts) const {
+  // The samples' staircase: after the running max, reach[i][1] is the largest R of the i + 1 samples of
+  // largest L.
+  std::vector<Pair> reach(samples);
+  std::sort(reach.begin(), reach.end(), [](const Pair& a, const Pair& b) { return a[0] > b[0]; });
+  for (std::size_t i = 1; i < reach.size(); ++i) reach[i][1] = std::max(reach[i][1], reach[i - 1][1]);
+  const auto largest_ahead = [&](double behind) {  // over the samples with L >= behind
+    const auto end =
+        std::partition_point(reach.begin(), reach.end(), [&](const Pair& p) { return p[0] >= behind; });
+    return end == reach.begin() ? 0.0 : (end - 1)->at(1);
+  };
+  const double limit = width - tolerance;
+  constexpr double golden = 0.61803398874989484820;
+  const std::size_t count = lines_.size();
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t next = j + 1 < count ? j + 1 : 0;
+    const Pair& a = samples[j];
+    const Pair& b = samples[next];
+    if (corners[j][0] < 0.0 || !((b[0] - a[0]) * (b[1] - a[1]) < 0.0)) continue;  // not such a piece
+    const double least_behind = std::min(a[0], b[0]);
+    if (least_behind + std::min(a[1], b[1]) >= limit || least_behind + largest_ahead(std::max(a[0], b[0])) >= limit)
+      continue;
+    const auto sum = [&](double psi) {
+      const Pair p = segment_pair(psi, m);
+      return p[0] + p[1];
+    };
+    double lo = lines_[j].psi, hi = j + 1 < count ? lines_[next].psi : lines_[next].psi + pi;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = sum(x1), f2 = sum(x2);
+    while (hi - lo > refinement_min_width) {
+      if (f1 <= f2) {
+        hi = x2, x2 = x1, f2 = f1;
+        x1 = hi - golden * (hi - lo), f1 = sum(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2;
+        x2 = lo + golden * (hi - lo), f2 = sum(x2);
+      }
+    }
+    const double t = segment_pair(0.5 * (lo + hi), m)[0];
+    if (t > 0.0 && t < width) ts.push_back(t);
+  }
+}
+
 Width_bounds Sweep_model::safe_width(double alpha_radians, Safety_rule rule) const {
   if (!std::isfinite(alpha_radians)) throw std::invalid_argument("trap_check: alpha must be finite");
   // The track's +x axis in the part frame: R(-alpha) (1, 0).
@@ -924,19 +981,22 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     }
   }
   // The placements: the evenly spaced ones, plus one just beyond 0 and just beyond the behind-end L of every
-  // sampled segment (C a little more than L past the near cut line). The unsafe placements form intervals (x, y) that start
-  // just beyond a value x where M(t) = sup{R : L >= t} drops -- the L of the last segment in reach, which is
-  // a sample's (between consecutive samples L and R are monotone, so the extremes are at the samples) -- and
-  // are as short as g - F where g is only a little above F: evenly spaced placements alone step over them.
+  // sampled segment (C a little more than L past the near cut line), and the L of each smooth minimum of
+  // L + R between samples. The unsafe placements form intervals (x, y) that start just beyond a value x where
+  // M(t) = sup{R : L >= t} drops -- the L of the last segment in reach, which is a sample's (between
+  // consecutive samples L and R are monotone, so the extremes are at the samples) -- or that surround such a
+  // minimum; they are as short as g - F where g is only a little above F: evenly spaced placements alone
+  // step over them.
   const double beyond = critical_placement_offset * scale_;
   std::vector<double> ts;
-  ts.reserve(std::size_t(placements) + 1 + samples.size());
+  ts.reserve(std::size_t(placements) + 1 + 2 * samples.size());
   for (int k = 0; k <= placements; ++k) ts.push_back(offset(k));
   if (beyond < width) ts.push_back(beyond);  // just beyond t = 0 (the formula's level 0)
   for (const Pair& p : samples) {
     const double t = p[0] + beyond;
     if (t > 0.0 && t < width) ts.push_back(t);
   }
+  add_least_sum_placements(m, samples, corners, width, tolerance, ts);
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   const std::size_t positions = ts.size();
@@ -948,8 +1008,7 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     double psi, behind, ahead;
   };
   const auto evaluate = [&](double psi) {
-    const Vec u = unit_at(psi);
-    const Pair p = line_pair(reach_at(psi, u), reach_at(psi + pi, neg(u)), dot(u, m));
+    const Pair p = segment_pair(psi, m);
     return Point{psi, p[0], p[1]};
   };
   for (std::size_t i = 0; i < positions; ++i) {

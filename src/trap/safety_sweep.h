@@ -118,7 +118,8 @@
 //     each O(log n) per test (about 3 tests when the previous bracket holds,
 //     ~35 bisection steps otherwise).
 //   passes_trap, support_segment: O((D + n + N) log(D + n + N)) (the N + 1
-//     evenly spaced and up to D + n critical placements, sorted), plus
+//     evenly spaced and up to 2 (D + n) critical placements, sorted; about
+//     40 evaluations of the radial function per searched piece), plus
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
@@ -163,6 +164,16 @@
 //   corners dominate every segment, so at phi = 90 deg the answer is false
 //   for every width > upper of safe_width (and true for every width <= lower),
 //   up to that 1e-9 and rounding, at any `placements`.
+//   An unsafe interval can also surround a smooth minimum of t + M(t): where
+//   L and R move oppositely between two samples, L + R (each end's reach is
+//   a + b tan(beta - c) there) can have its least value strictly inside, and
+//   on a frontier piece t + M(t) is that L + R. So C is also placed at the L
+//   of the least L + R (golden section, to 1e-11 rad) of every such piece
+//   that could hold an unsafe placement: its min L + min R, and its min L
+//   plus the samples' largest R at L >= its max L, both below the width.
+//   With these the answer is the exact one up to the tolerances above, not
+//   to the sampling (a fuzzed needle, 1.18e8 long, passed a cut 1.7e-4 wider
+//   than its F without them: a tenth of one evenly spaced step).
 // - physical: the hull test of the physical rule above with the cut lines
 //   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
 //   <C, m> along m), from the profile along m.
@@ -244,6 +255,11 @@ class Sweep_model {
   void frame_pairs(const std::array<double, 2>& m, std::vector<std::array<double, 2>>& samples,
                    std::vector<std::array<double, 2>>& corners) const;
   bool shorter_than_cut(const std::array<double, 2>& m, double width, Safety_rule) const;
+  // (L, R) of the support segment on the line at part-frame angle psi, measured along m.
+  std::array<double, 2> segment_pair(double psi, const std::array<double, 2>& m) const;
+  void add_least_sum_placements(const std::array<double, 2>& m, const std::vector<std::array<double, 2>>& samples,
+                                const std::vector<std::array<double, 2>>& corners, double width, double tolerance,
+                                std::vector<double>& ts) const;
 
   std::vector<std::array<double, 2>> vertices_;
   Sweep_resolution resolution_;

@@ -237,9 +237,13 @@ TEST_CASE("the saved fuzz findings get trap designs or clear refusals", "[trap][
   // trap design refuses with Limit_exceeded, and whose rear reaches round
   // below 0 (F_safe once cast them to bucket indices: undefined behaviour
   // that only clang's UBSan, in scripts/fuzz.sh, reports; GCC's
-  // -fsanitize=undefined does not check float casts).
+  // -fsanitize=undefined does not check float casts). And a hexagon with a
+  // needle 1.18e8 long, whose design the brute-force check once rejected
+  // (its direct test passed a cut 4680 wider than orientation 2's F_safe,
+  // which falls inside a piece between two sampled lines), so that the
+  // designer stopped with an internal error.
   const auto findings = test::saved_fuzz_findings(std::string(PARTFEED_TEST_DATA_DIR) + "/fuzz_regressions");
-  REQUIRE(findings.size() >= 3);
+  REQUIRE(findings.size() >= 4);
   for (const auto& finding : findings) {
     INFO(finding.name);
     const Push_function push(finding.part);

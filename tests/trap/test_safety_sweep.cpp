@@ -749,6 +749,46 @@ TEST_CASE("passes_trap is tight against safe_width: 0.999 lower passes, 1.001 up
   CHECK(checked == 150);
 }
 
+// A fuzzed hexagon with one vertex drawn out 1.18e8 into a needle: at phi = 44.979 deg its orientation 2
+// (alpha = 0.038968 deg) has F = 27807094 (the sweep at 64 times the directions: [27806146, 27807094]), yet
+// the direct test at the default resolution passed a cut of 27811774, 4680 wider: F is set inside a piece
+// between two sampled lines, where L + R has its least value, and the unsafe placements around that L span
+// less than one evenly spaced step (69500).
+const Points needle_hexagon = {{11, 0}, {5, 8.660254}, {-5, 8.660254}, {-118000000, 0.004}, {-2, -4.660254},
+                               {5, -80254}};
+
+TEST_CASE("passes_trap at any cut angle is tight against the safe width at a finer resolution", "[trap_check]") {
+  // The direct test's placements include the L of the least L + R inside every piece between samples that
+  // could hold an unsafe placement, so at the default resolution it is as tight as the bounds of a sweep
+  // with 64 times the directions: margins of 1e-4 (the default bounds are up to 1e-3 of the part wide).
+  const Outline hexagon = make_outline(needle_hexagon, area_centroid(needle_hexagon));
+  const double hexagon_alpha = 0.038968 * pi / 180, hexagon_phi = 44.979 * pi / 180;
+  {
+    const Width_bounds fine = Sweep_model(hexagon, {64 * 1440, 400}).safe_width(hexagon_alpha + pi / 2 - hexagon_phi, support);
+    REQUIRE(fine.lower > 27806000);
+    REQUIRE(fine.upper < 27807100);
+    CHECK_FALSE(sweep_passes_trap(hexagon, hexagon_alpha, hexagon_phi, 27811774, support));
+    CHECK(sweep_passes_trap(hexagon, hexagon_alpha, hexagon_phi, 0.9999 * fine.lower, support));
+  }
+  std::mt19937_64 rng(4468);
+  std::vector<Outline> parts{hexagon, Outline{reviewer_star}};
+  for (int i = 0; i < 15; ++i) parts.push_back(random_star(rng, 5 + int(rng() % 20)));
+  for (int i = 0; i < 15; ++i) parts.push_back(random_comb(rng));
+  int checked = 0;
+  for (const Outline& part : parts) {
+    const Sweep_model model(part), fine(part, {64 * 1440, 400});
+    for (int i = 0; i < 8; ++i) {
+      const double alpha = uniform(rng, -4, 4), phi = uniform(rng, 0.15, pi - 0.15);
+      const Width_bounds f = fine.safe_width(alpha + pi / 2 - phi, support);
+      INFO(describe(part) << " alpha " << alpha << " phi " << phi << " F in [" << f.lower << ", " << f.upper << "]");
+      if (f.lower > 0.0) CHECK(model.passes_trap(alpha, phi, (1 - 1e-6) * f.lower, support));
+      if (f.upper > 0.0) CHECK_FALSE(model.passes_trap(alpha, phi, (1 + 1e-6) * f.upper, support));
+      ++checked;
+    }
+  }
+  CHECK(checked == 256);
+}
+
 TEST_CASE("invalid input is rejected", "[trap_check]") {
   const Outline square = make_outline({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {0, 0});
   CHECK_THROWS_AS(sweep_safe_width(Outline{{{0, 0}, {1, 0}}}, 0.0, support), std::invalid_argument);

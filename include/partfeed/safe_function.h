@@ -64,9 +64,12 @@ struct Safe_value {
 // A maximal interval of orientations over which one feature bounds F_safe.
 // Ends are located by bisection on the bounding feature to within
 // `Safe_function::break_tolerance_degrees`, between samples
-// `Safe_function::sample_step_degrees()` apart: a piece narrower than a
-// sample step can be missed by the walk (never by `at`, which evaluates
-// directly).
+// `Safe_function::sample_step_degrees()` apart, and closer where F_safe is
+// small against what it can change by between two of them (long thin parts
+// near the orientations that stand them across the track; down to 1/256 of
+// a step, within a budget of 32 evaluations per sample): a piece narrower
+// than that spacing can be missed by the walk (never by `at`, which
+// evaluates directly).
 struct Safe_piece {
   double begin_degrees = 0;  // alpha, within [0, 180]
   double end_degrees = 0;

@@ -122,15 +122,68 @@ struct Safe_function::Impl {
     return std::nullopt;
   }
 
+  // The orientations the pieces walk starts from: the samples, and between
+  // two of them more where F_safe is small against what it can change by
+  // over their interval (2 radius per radian: a chord's projection on the
+  // track turns no faster). On a long thin part F_safe is small near the
+  // orientations that stand it across the track, and its bounds change
+  // there within a fraction of a sample step: on thirty hexagons to
+  // nonagons with one vertex drawn out 10^2 to 10^7 times, a walk over the
+  // samples alone missed pieces on 12. Intervals are halved level by level
+  // while the change exceeds a quarter of the smaller F_safe at their ends
+  // (not where both are 0: there F_safe is 0 throughout, mostly), down to
+  // 1/256 of a sample step, for as many levels as fit in a budget of
+  // evaluations (so that a part whose F_safe is small everywhere costs a
+  // bounded time, with the same depth everywhere).
+  std::vector<std::pair<double, Safe_value>> walk_start() const {
+    double radius = 0;
+    for (const auto& v : hull) radius = std::max(radius, std::hypot(v[0], v[1]));
+    std::vector<std::pair<double, Safe_value>> points;
+    for (std::size_t k = 0; k <= sample_count; ++k) {
+      const double alpha = k * sample_step_degrees();
+      points.emplace_back(alpha, evaluate(alpha));
+    }
+    const auto worth_halving = [&](std::size_t i) {
+      const double low = std::min(points[i].second.width, points[i + 1].second.width);
+      const double high = std::max(points[i].second.width, points[i + 1].second.width);
+      const double change = 2 * radius * (points[i + 1].first - points[i].first) * degree;
+      return high > 0 && change > walk_change_fraction * low;
+    };
+    std::size_t budget = walk_refinement_budget;
+    for (int level = 0; level < max_walk_refinement; ++level) {
+      std::vector<std::size_t> halved;
+      for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        if (worth_halving(i)) halved.push_back(i);
+      if (halved.empty() || halved.size() > budget) break;
+      budget -= halved.size();
+      std::vector<std::pair<double, Safe_value>> finer;
+      finer.reserve(points.size() + halved.size());
+      std::size_t next = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        finer.push_back(points[i]);
+        if (next < halved.size() && halved[next] == i) {
+          const double middle = 0.5 * (points[i].first + points[i + 1].first);
+          finer.emplace_back(middle, evaluate(middle));
+          ++next;
+        }
+      }
+      points = std::move(finer);
+    }
+    return points;
+  }
+  static constexpr int max_walk_refinement = 8;
+  static constexpr double walk_change_fraction = 0.25;
+  static constexpr std::size_t walk_refinement_budget = 32 * sample_count;
+
   void build_pieces() {
-    std::vector<Safe_bound> bounds(sample_count + 1);
-    for (std::size_t k = 0; k <= sample_count; ++k) bounds[k] = evaluate(k * sample_step_degrees()).bound;
-    Safe_piece current{0, 0, bounds[0], std::nullopt};
-    for (std::size_t k = 0; k < sample_count; ++k) {
-      double low = k * sample_step_degrees(), high = (k + 1) * sample_step_degrees();
-      Safe_bound at_low = bounds[k];
+    const std::vector<std::pair<double, Safe_value>> start = walk_start();
+    Safe_piece current{0, 0, start.front().second.bound, std::nullopt};
+    for (std::size_t k = 0; k + 1 < start.size(); ++k) {
+      double low = start[k].first, high = start[k + 1].first;
+      Safe_bound at_low = start[k].second.bound;
+      const Safe_bound& at_high = start[k + 1].second.bound;
       // Walk every change of bound between the two samples, left to right.
-      while (!same_bound(at_low, bounds[k + 1])) {
+      while (!same_bound(at_low, at_high)) {
         double a = low, b = high;
         while (b - a > break_tolerance_degrees) {
           const double middle = 0.5 * (a + b);

@@ -121,6 +121,38 @@ TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their mi
   }
 }
 
+TEST_CASE("the pieces of long thin parts hold their bound between the samples too", "[trap][safe]") {
+  // A heptagon and a nonagon, each with one vertex drawn out about 10^3
+  // times (generated). Where the long vertex stands across the track, F_safe
+  // is small and its bound changes within a fraction of a sample step: a
+  // walk over the samples alone found 6 and 7 pieces, not 15 and 13, and
+  // named the wrong bound at 29 and 11 of the orientations below. At 64
+  // orientations per sample step, each now has its piece's bound.
+  for (const char* name : {"needle_heptagon.json", "needle_nonagon.json"}) {
+    const Safe_function safe(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + name));
+    const auto& pieces = safe.pieces();
+    const std::size_t count = 64 * Safe_function::sample_count;
+    std::size_t piece = 0, off_piece = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double alpha = 180.0 * (k + 0.5) / count;
+      while (pieces[piece].end_degrees <= alpha) ++piece;
+      const Safe_bound bound = safe.at(alpha).bound, named = pieces[piece].bound;
+      const bool same = bound.kind == named.kind && bound.hull_vertex == named.hull_vertex &&
+                        bound.cone.ahead_edge == named.cone.ahead_edge &&
+                        bound.cone.behind_edge == named.cone.behind_edge &&
+                        bound.other_cone.ahead_edge == named.other_cone.ahead_edge &&
+                        bound.other_cone.behind_edge == named.other_cone.behind_edge;
+      if (!same) {
+        UNSCOPED_INFO(name << ": at " << alpha << " degrees " << safe.describe(bound) << ", but the piece says "
+                           << safe.describe(named));
+        ++off_piece;
+      }
+    }
+    CHECK(off_piece == 0);
+    CHECK(pieces.size() > 12);
+  }
+}
+
 TEST_CASE("F_safe of a small part far from the origin is that of the same part at the origin", "[trap][safe]") {
   // (A review's case.) 3e-10 across, its center of mass at (1/3, 1/7): each
   // vertex's difference from C cancels all but a few digits of the doubles

@@ -43,17 +43,39 @@ struct Safe_function::Impl {
   std::vector<double> samples;
   std::vector<Safe_piece> pieces;
 
-  // The hull vertex farthest along `sign` * (+x) once turned by alpha.
+  // The hull vertex farthest along `sign` * (+x) once turned by alpha: the
+  // largest x, the first in hull order among equal ones. The hull's edge
+  // directions turn monotonically, so the vertex is found by binary search
+  // where they turn past the perpendicular, then settled among its
+  // neighbours by their x (which rounding in the angles cannot move by more
+  // than one vertex): O(log h), not a pass over the hull.
   std::size_t extreme_hull_vertex(double alpha, double sign) const {
     const double c = std::cos(alpha), s = std::sin(alpha);
-    std::size_t best = 0;
-    double best_x = -INFINITY;
-    for (std::size_t i = 0; i < hull.size(); ++i) {
-      const double x = sign * (c * hull[i][0] - s * hull[i][1]);
-      if (x > best_x) best_x = x, best = i;
-    }
+    const std::size_t h = hull.size();
+    const auto x_of = [&](std::size_t i) { return sign * (c * hull[i][0] - s * hull[i][1]); };
+    // Along u = sign (c, -s), x grows on the edges turned less than a
+    // quarter turn from u: the farthest vertex begins the first edge turned
+    // at least a quarter turn past it.
+    double target = std::atan2(-sign * s, sign * c) + pi / 2;
+    const double first = edge_angles.front();
+    while (target < first) target += 2 * pi;
+    while (target >= first + 2 * pi) target -= 2 * pi;
+    const std::size_t found =
+        static_cast<std::size_t>(std::lower_bound(edge_angles.begin(), edge_angles.end(), target) - edge_angles.begin()) % h;
+    std::size_t best = found;
+    double best_x = x_of(found);
+    for (std::size_t step = 1; step <= hull_search_slack && 2 * step < h + 1; ++step)
+      for (const std::size_t i : {(found + step) % h, (found + h - step) % h}) {
+        const double x = x_of(i);
+        if (x > best_x || (x == best_x && i < best)) best_x = x, best = i;
+      }
     return best;
   }
+  static constexpr std::size_t hull_search_slack = 2;
+  // Direction of each hull edge i (from vertex i to i + 1), radians, made
+  // increasing from the first, to rounding (a strictly convex hull turns
+  // through one full turn).
+  std::vector<double> edge_angles;
 
   Support_cone_edges cone_edges(std::size_t cone) const {
     const auto& cones = cone_index.cones;
@@ -122,6 +144,44 @@ struct Safe_function::Impl {
     return std::nullopt;
   }
 
+  // A change of bound, bracketed: `bound` holds from `after` on.
+  struct Break {
+    double before = 0, after = 0;
+    Safe_bound bound;
+  };
+
+  // Where a fall over one hull vertex gives way to a fall over a neighbour
+  // in [low, high]: where the hull edge between them stands perpendicular to
+  // the track (exact_break), mostly the next change of bound on a convex
+  // part. When the bounds within break_tolerance_degrees either side of it
+  // say so, the walk takes that bracket instead of bisecting for one (two
+  // evaluations instead of some twenty).
+  std::optional<Break> fall_break_at_edge(const Safe_bound& at_low, double low, double high,
+                                          const Safe_bound& at_high) const {
+    if (at_low.kind != Safe_bound_kind::fall_forward && at_low.kind != Safe_bound_kind::fall_backward)
+      return std::nullopt;
+    const std::size_t h = exact_hull.size();
+    for (const std::size_t neighbour : {(at_low.hull_vertex + 1) % h, (at_low.hull_vertex + h - 1) % h}) {
+      Safe_bound next = at_low;
+      next.hull_vertex = neighbour;
+      const std::optional<Direction> exact = exact_break(at_low, next, low, high);
+      if (!exact) continue;
+      const double at = exact->degrees();
+      const double before = std::max(low, at - 0.5 * break_tolerance_degrees);
+      const double after = std::min(high, at + 0.5 * break_tolerance_degrees);
+      if (!(before < after)) continue;
+      if (before > low && !same_bound(evaluate(before).bound, at_low)) continue;
+      if (!same_bound(after < high ? evaluate(after).bound : at_high, next)) continue;
+      // Bisection might find another change before this one; so might this
+      // shortcut, but not where the bound between `low` and the bracket is
+      // another, as at the middle of the way there.
+      const double middle = 0.5 * (low + before);
+      if (before - low > break_tolerance_degrees && !same_bound(evaluate(middle).bound, at_low)) continue;
+      return Break{before, after, next};
+    }
+    return std::nullopt;
+  }
+
   // The orientations the pieces walk starts from: the samples, and between
   // two of them more where F_safe is small against what it can change by
   // over their interval (2 radius per radian: a chord's projection on the
@@ -185,14 +245,19 @@ struct Safe_function::Impl {
       // Walk every change of bound between the two samples, left to right.
       while (!same_bound(at_low, at_high)) {
         double a = low, b = high;
-        while (b - a > break_tolerance_degrees) {
-          const double middle = 0.5 * (a + b);
-          if (same_bound(evaluate(middle).bound, at_low))
-            a = middle;
-          else
-            b = middle;
+        Safe_bound after;
+        if (const std::optional<Break> at_edge = fall_break_at_edge(at_low, low, high, at_high)) {
+          a = at_edge->before, b = at_edge->after, after = at_edge->bound;
+        } else {
+          while (b - a > break_tolerance_degrees) {
+            const double middle = 0.5 * (a + b);
+            if (same_bound(evaluate(middle).bound, at_low))
+              a = middle;
+            else
+              b = middle;
+          }
+          after = evaluate(b).bound;
         }
-        const Safe_bound after = evaluate(b).bound;
         const std::optional<Direction> exact = exact_break(current.bound, after, a, b);
         const double at = exact ? exact->degrees() : b;
         current.end_degrees = at;
@@ -224,6 +289,16 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
   impl_->star_hull = trap_detail::build_star_hull(part);
   impl_->cone_index = trap_detail::Cone_index(trap_detail::support_cones(impl_->star_hull));
   impl_->hull = trap_detail::about_center_of_mass(part, part.hull());
+  const auto& hull = impl_->hull;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const auto& a = hull[i];
+    const auto& b = hull[(i + 1) % hull.size()];
+    double angle = std::atan2(b[1] - a[1], b[0] - a[0]);
+    // (A decrease of more than a half turn is the one wrap; a smaller one
+    // is rounding on nearly collinear edges, which the search's slack covers.)
+    if (!impl_->edge_angles.empty() && angle < impl_->edge_angles.back() - pi) angle += 2 * pi;
+    impl_->edge_angles.push_back(angle);
+  }
   impl_->exact_hull = part.hull();
   impl_->input_indices = part.input_indices();
   impl_->vertex_count = part.vertices().size();

@@ -14,6 +14,7 @@
 
 #include "partfeed/part_reader.h"
 #include "partfeed/safe_function.h"
+#include "trap/part_frame.h"
 #include "trap/safe_width.h"
 #include "trap/star_hull.h"
 #include "trap/support_cones.h"
@@ -215,6 +216,52 @@ TEST_CASE("parts seen almost edge-on along the track keep every chord that sets 
       expect_same_width(cones, c.alpha + k * 1e-4);
     }
   }
+}
+
+TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap][property]") {
+  // Safe_function finds the front or rear hull vertex by binary search on
+  // the hull's edge directions; a pass over every vertex (largest x along
+  // the track, the first in hull order among equal ones) must agree, also
+  // where a hull edge stands perpendicular to the track and its two ends
+  // tie, to rounding: there, and a hair either side.
+  std::vector<Part> parts;
+  for (std::size_t i = 0; i < 90; ++i) parts.push_back(trap_test_part(seed + 2, i).part);
+  for (int n : {7, 200, 3000}) parts.push_back(Part(polygonal_ellipse(n)));
+  for (const char* file : {"needle_heptagon.json", "needle_nonagon.json", "needle_on_arc_end.json"})
+    parts.push_back(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + file));
+  std::size_t falls = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const Part& part = parts[p];
+    const Safe_function safe(part);
+    const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
+    std::vector<double> alphas;
+    Rng rng(seed + 5000 + p);
+    for (int k = 0; k < 20; ++k) alphas.push_back(360 * uniform_unit(rng));
+    for (std::size_t e = 0; e < hull.size() && e < 300; ++e) {
+      const auto& a = hull[e];
+      const auto& b = hull[(e + 1) % hull.size()];
+      const double edge = std::atan2(b[1] - a[1], b[0] - a[0]) / degree;
+      for (const double perpendicular : {90 - edge, 270 - edge})
+        for (const double offset : {0.0, 1e-9, -1e-9, 1e-13, -1e-13}) alphas.push_back(perpendicular + offset);
+    }
+    for (const double alpha : alphas) {
+      const Safe_value value = safe.at(alpha);
+      const bool forward = value.bound.kind == Safe_bound_kind::fall_forward;
+      if (!forward && value.bound.kind != Safe_bound_kind::fall_backward) continue;
+      const double turned = std::remainder(alpha, 360.0) * degree;
+      const double c = std::cos(turned), s = std::sin(turned), sign = forward ? 1 : -1;
+      std::size_t expected = 0;
+      double best = -INFINITY;
+      for (std::size_t i = 0; i < hull.size(); ++i) {
+        const double x = sign * (c * hull[i][0] - s * hull[i][1]);
+        if (x > best) best = x, expected = i;
+      }
+      INFO("part " << p << " (" << hull.size() << " hull vertices) at alpha " << std::setprecision(17) << alpha);
+      CHECK(value.bound.hull_vertex == expected);
+      ++falls;
+    }
+  }
+  CHECK(falls > 10000);
 }
 
 TEST_CASE("F_safe has period 180 degrees on random parts", "[trap][property]") {

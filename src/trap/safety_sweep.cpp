@@ -723,7 +723,18 @@ Sweep_model::Sweep_model(const Outline& outline, const Sweep_resolution& resolut
   for (Line& line : lines_) {
     if (line.ahead < 0.0) line.ahead = reach_from(line.psi, line.u, forward_cursor);
     if (line.behind < 0.0) line.behind = reach_from(line.psi - pi, neg(line.u), backward_cursor);
+    line.ahead_limits = one_sided_reaches(line.psi, line.u, line.ahead);
+    line.behind_limits = one_sided_reaches(line.psi - pi, neg(line.u), line.behind);
   }
+}
+
+std::array<double, 2> Sweep_model::one_sided_reaches(double theta, const std::array<double, 2>& u, double reach) const {
+  theta = normalized(theta);
+  const auto it = std::lower_bound(angles_.begin(), angles_.end(), theta);
+  if (it == angles_.end() || *it != theta) return {reach, reach};  // inside a sector: continuous
+  const int i = int(it - angles_.begin());
+  const int before = i > 0 ? i - 1 : int(angles_.size()) - 1;  // the sector ending at the vertex direction
+  return {sector_reach(before, u), sector_reach(i, u)};
 }
 
 double Sweep_model::sector_reach(int sector, const std::array<double, 2>& u) const {
@@ -788,56 +799,105 @@ Pair Sweep_model::segment_pair(double psi, const Vec& m) const {
   return line_pair(reach_at(psi, u), reach_at(psi + pi, neg(u)), dot(u, m));
 }
 
-// Between consecutive samples each end of the support segment moves along one edge, so its reach along m
-// is a + b tan(psi - c): L and R are monotone, and where they move oppositely L + R can have its least
-// value strictly inside the piece. There t + M(t) can have a minimum that no sample's L marks, with unsafe
-// placements around it that are shorter than a step. Each such piece that could hold an unsafe placement
-// is searched (golden section) for its least L + R, and a placement is put at its L. A piece can hold one
-// only if both its least L + R, at least min L + min R, and t + M(t) over its L range, at least min L plus
-// the samples' largest R at L >= max L, fall below the width.
-void Sweep_model::add_least_sum_placements(const Vec& m, const std::vector<Pair>& samples,
-                                           const std::vector<Pair>& corners, double width, double tolerance,
-                                           std::vector<double>& ts) const {
-  // The samples' staircase: after the running max, reach[i][1] is the largest R of the i + 1 samples of
-  // largest L.
-  std::vector<Pair> reach(samples);
-  std::sort(reach.begin(), reach.end(), [](const Pair& a, const Pair& b) { return a[0] > b[0]; });
-  for (std::size_t i = 1; i < reach.size(); ++i) reach[i][1] = std::max(reach[i][1], reach[i - 1][1]);
-  const auto largest_ahead = [&](double behind) {  // over the samples with L >= behind
-    const auto end =
-        std::partition_point(reach.begin(), reach.end(), [&](const Pair& p) { return p[0] >= behind; });
-    return end == reach.begin() ? 0.0 : (end - 1)->at(1);
-  };
+// Between consecutive samples each end of the support segment moves along one edge, so L and R are monotone
+// and L + R, a linear function of tan(psi - c) plus a Moebius one without a pole there, is convex or concave:
+// it has at most one critical point, and at most one root of L + R = width on either side of it. An unsafe
+// interval that starts where M(t) is continuous starts at such a root, on the piece that holds the staircase
+// there, where L + R falls as L grows (see the header). This finds those roots on the pieces that could hold
+// the staircase below the width (L and R moving oppositely; min L + min R below the width and max L + max R
+// not; min L plus the samples' largest R at L >= max L below it), and returns placements past them,
+// ascending.
+std::vector<double> Sweep_model::crossing_placements(const Vec& m, const std::vector<Pair>& samples,
+                                                     const std::vector<Pair>& corners, double width,
+                                                     double tolerance) const {
   const double limit = width - tolerance;
-  constexpr double golden = 0.61803398874989484820;
+  struct Piece {
+    double begin, end;     // psi, a hair inside the lines
+    Pair first, last;      // the chords' limits at the two lines
+    double least_behind, most_behind;
+  };
+  std::vector<Piece> pieces;
   const std::size_t count = lines_.size();
   for (std::size_t j = 0; j < count; ++j) {
+    if (corners[j][0] < 0.0 || corners[j][0] + corners[j][1] < width) continue;  // the vertical between, or short
+    // The chords' limits at the two lines (a line through a vertex has the larger one-sided limit as its
+    // sample); the search runs a hair inside, where the rays meet the piece's edges.
     const std::size_t next = j + 1 < count ? j + 1 : 0;
-    const Pair& a = samples[j];
-    const Pair& b = samples[next];
-    if (corners[j][0] < 0.0 || !((b[0] - a[0]) * (b[1] - a[1]) < 0.0)) continue;  // not such a piece
-    const double least_behind = std::min(a[0], b[0]);
-    if (least_behind + std::min(a[1], b[1]) >= limit || least_behind + largest_ahead(std::max(a[0], b[0])) >= limit)
+    const Line& a = lines_[j];
+    const Line& b = lines_[next];
+    const Pair first = line_pair(a.ahead_limits[1], a.behind_limits[1], dot(a.u, m));
+    const Pair last = line_pair(b.ahead_limits[0], b.behind_limits[0], dot(b.u, m));
+    if (!((last[0] - first[0]) * (last[1] - first[1]) < 0.0)) continue;  // L and R not opposite
+    const double least_behind = std::min(first[0], last[0]), most_behind = std::max(first[0], last[0]);
+    if (least_behind + std::min(first[1], last[1]) >= limit || most_behind + std::max(first[1], last[1]) < width)
       continue;
-    const auto sum = [&](double psi) {
-      const Pair p = segment_pair(psi, m);
-      return p[0] + p[1];
-    };
-    double lo = lines_[j].psi, hi = j + 1 < count ? lines_[next].psi : lines_[next].psi + pi;
+    const double begin = a.psi, end = j + 1 < count ? b.psi : b.psi + pi;
+    const double shave = std::min(1e-3 * refinement_min_width, 0.25 * (end - begin));
+    pieces.push_back({begin + shave, end - shave, first, last, least_behind, most_behind});
+  }
+  if (pieces.empty()) return {};
+  // The samples' largest R at L >= each piece's max L, in one pass over the samples.
+  std::vector<double> levels;
+  for (const Piece& piece : pieces) levels.push_back(piece.most_behind);
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  const std::vector<double> staircase = best_reach_per_placement(samples, levels, width, tolerance);
+
+  const auto sum = [&](double psi) {
+    const Pair p = segment_pair(psi, m);
+    return p[0] + p[1];
+  };
+  // The psi in [lo, hi] of least sign * (L + R) (golden section, to refinement_min_width).
+  const auto least = [&](double lo, double hi, double sign) {
+    constexpr double golden = 0.61803398874989484820;
     double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-    double f1 = sum(x1), f2 = sum(x2);
+    double f1 = sign * sum(x1), f2 = sign * sum(x2);
     while (hi - lo > refinement_min_width) {
       if (f1 <= f2) {
         hi = x2, x2 = x1, f2 = f1;
-        x1 = hi - golden * (hi - lo), f1 = sum(x1);
+        x1 = hi - golden * (hi - lo), f1 = sign * sum(x1);
       } else {
         lo = x1, x1 = x2, f1 = f2;
-        x2 = lo + golden * (hi - lo), f2 = sum(x2);
+        x2 = lo + golden * (hi - lo), f2 = sign * sum(x2);
       }
     }
-    const double t = segment_pair(0.5 * (lo + hi), m)[0];
-    if (t > 0.0 && t < width) ts.push_back(t);
+    return 0.5 * (lo + hi);
+  };
+  const double beyond = critical_placement_offset * scale_;
+  std::vector<double> ts;
+  for (const Piece& piece : pieces) {
+    const std::size_t level = std::size_t(std::lower_bound(levels.begin(), levels.end(), piece.most_behind) - levels.begin());
+    if (piece.least_behind + std::max(0.0, staircase[level]) >= limit) continue;  // the samples hold C there
+    const double lo = piece.begin, hi = piece.end;
+    double critical = least(lo, hi, 1.0);
+    if (critical - lo < 2 * refinement_min_width || hi - critical < 2 * refinement_min_width)
+      critical = least(lo, hi, -1.0);  // concave or monotone
+    const bool behind_grows = piece.last[0] > piece.first[0];  // with psi
+    for (const auto& [u, v] : {std::pair{lo, critical}, std::pair{critical, hi}}) {
+      // L + R is monotone on [u, v]: a root where it falls as L grows has `above` (>= width) at the end of
+      // smaller L and `below` at the other.
+      double above = behind_grows ? u : v, below = behind_grows ? v : u;
+      if (!(sum(above) >= width && sum(below) < width)) continue;
+      for (int step = 0; step < 100 && std::fabs(below - above) > 1e-3 * refinement_min_width; ++step) {
+        const double middle = 0.5 * (above + below);
+        if (middle == above || middle == below) break;
+        (sum(middle) >= width ? above : below) = middle;
+      }
+      // The unsafe interval that starts at the root can be deep only some way past it (where L + R is
+      // nearly flat, or where another piece takes over): placements at offsets growing fourfold from
+      // `beyond` to the piece's largest L.
+      const double root = segment_pair(below, m)[0];
+      for (double offset = beyond; root + offset < std::min(width, piece.most_behind + beyond); offset *= 4)
+        if (root + offset > 0.0) ts.push_back(root + offset);
+    }
+    // And at the piece's least L + R, where that is the deepest.
+    const Pair at_critical = segment_pair(critical, m);
+    if (at_critical[0] + at_critical[1] < limit && at_critical[0] > 0.0 && at_critical[0] < width)
+      ts.push_back(at_critical[0]);
   }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
 }
 
 Width_bounds Sweep_model::safe_width(double alpha_radians, Safety_rule rule) const {
@@ -981,27 +1041,23 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     }
   }
   // The placements: the evenly spaced ones, plus one just beyond 0 and just beyond the behind-end L of every
-  // sampled segment (C a little more than L past the near cut line), and the L of each smooth minimum of
-  // L + R between samples. The unsafe placements form intervals (x, y) that start just beyond a value x where
-  // M(t) = sup{R : L >= t} drops -- the L of the last segment in reach, which is a sample's (between
-  // consecutive samples L and R are monotone, so the extremes are at the samples) -- or that surround such a
-  // minimum; they are as short as g - F where g is only a little above F: evenly spaced placements alone
-  // step over them.
+  // sampled segment (C a little more than L past the near cut line): where M(t) = sup{R : L >= t} drops (at
+  // the L of the last segment in reach, which is a sample's: between consecutive samples L and R are
+  // monotone, so the extremes are at the samples), an unsafe interval can start, as short as g - F where g
+  // is only a little above F, so that evenly spaced placements alone step over it. Where all of those are
+  // safe, the placements just beyond the crossings of L + R with the width between samples (where an unsafe
+  // interval starts with M continuous) are tested too.
   const double beyond = critical_placement_offset * scale_;
   std::vector<double> ts;
-  ts.reserve(std::size_t(placements) + 1 + 2 * samples.size());
+  ts.reserve(std::size_t(placements) + 1 + samples.size());
   for (int k = 0; k <= placements; ++k) ts.push_back(offset(k));
   if (beyond < width) ts.push_back(beyond);  // just beyond t = 0 (the formula's level 0)
   for (const Pair& p : samples) {
     const double t = p[0] + beyond;
     if (t > 0.0 && t < width) ts.push_back(t);
   }
-  add_least_sum_placements(m, samples, corners, width, tolerance, ts);
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-  const std::size_t positions = ts.size();
-  const std::vector<double> best_sample = best_reach_per_placement(samples, ts, width, tolerance);
-  const std::vector<double> best_corner = best_reach_per_placement(corners, ts, width, tolerance);
   const std::size_t count = lines_.size();
 
   struct Point {
@@ -1011,40 +1067,48 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     const Pair p = segment_pair(psi, m);
     return Point{psi, p[0], p[1]};
   };
-  for (std::size_t i = 0; i < positions; ++i) {
-    const double need_behind = ts[i], need_ahead = width - need_behind;
-    if (best_sample[i] >= need_ahead - tolerance) continue;   // a sampled segment is active
-    if (best_corner[i] < need_ahead - tolerance) return false;  // none between samples either
-    const auto active = [&](double behind, double ahead) {
-      return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
-    };
-    // Bisection inside every pair of consecutive samples whose corner is active (between samples each end
-    // moves monotonically along one edge).
-    bool safe = false;
-    for (std::size_t j = 0; j < count && !safe; ++j) {
-      if (!active(corners[j][0], corners[j][1])) continue;
-      const std::size_t next = j + 1 < count ? j + 1 : 0;
-      const Point a{lines_[j].psi, samples[j][0], samples[j][1]};
-      const Point b{j + 1 < count ? lines_[next].psi : lines_[next].psi + pi, samples[next][0], samples[next][1]};
-      std::vector<std::pair<Point, Point>> stack{{a, b}};
-      int evaluations = 0;
-      while (!stack.empty() && evaluations < 4000) {
-        const auto [lo, hi] = stack.back();
-        stack.pop_back();
-        if (hi.psi - lo.psi < refinement_min_width) continue;
-        const Point mid = evaluate(0.5 * (lo.psi + hi.psi));
-        ++evaluations;
-        if (active(mid.behind, mid.ahead)) {
-          safe = true;
-          break;
+  // Whether an active segment holds C at every one of the ascending placements `at`.
+  const auto supported = [&](const std::vector<double>& at) {
+    const std::vector<double> best_sample = best_reach_per_placement(samples, at, width, tolerance);
+    const std::vector<double> best_corner = best_reach_per_placement(corners, at, width, tolerance);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const double need_behind = at[i], need_ahead = width - need_behind;
+      if (best_sample[i] >= need_ahead - tolerance) continue;   // a sampled segment is active
+      if (best_corner[i] < need_ahead - tolerance) return false;  // none between samples either
+      const auto active = [&](double behind, double ahead) {
+        return behind >= need_behind - tolerance && ahead >= need_ahead - tolerance;
+      };
+      // Bisection inside every pair of consecutive samples whose corner is active (between samples each end
+      // moves monotonically along one edge).
+      bool safe = false;
+      for (std::size_t j = 0; j < count && !safe; ++j) {
+        if (!active(corners[j][0], corners[j][1])) continue;
+        const std::size_t next = j + 1 < count ? j + 1 : 0;
+        const Point a{lines_[j].psi, samples[j][0], samples[j][1]};
+        const Point b{j + 1 < count ? lines_[next].psi : lines_[next].psi + pi, samples[next][0], samples[next][1]};
+        std::vector<std::pair<Point, Point>> stack{{a, b}};
+        int evaluations = 0;
+        while (!stack.empty() && evaluations < 4000) {
+          const auto [lo, hi] = stack.back();
+          stack.pop_back();
+          if (hi.psi - lo.psi < refinement_min_width) continue;
+          const Point mid = evaluate(0.5 * (lo.psi + hi.psi));
+          ++evaluations;
+          if (active(mid.behind, mid.ahead)) {
+            safe = true;
+            break;
+          }
+          if (active(std::max(lo.behind, mid.behind), std::max(lo.ahead, mid.ahead))) stack.push_back({lo, mid});
+          if (active(std::max(mid.behind, hi.behind), std::max(mid.ahead, hi.ahead))) stack.push_back({mid, hi});
         }
-        if (active(std::max(lo.behind, mid.behind), std::max(lo.ahead, mid.ahead))) stack.push_back({lo, mid});
-        if (active(std::max(mid.behind, hi.behind), std::max(mid.ahead, hi.ahead))) stack.push_back({mid, hi});
       }
+      if (!safe) return false;
     }
-    if (!safe) return false;
-  }
-  return true;
+    return true;
+  };
+  if (!supported(ts)) return false;
+  const std::vector<double> crossings = crossing_placements(m, samples, corners, width, tolerance);
+  return crossings.empty() || supported(crossings);
 }
 
 // ---- Free functions ---------------------------------------------------------------------------------

@@ -118,8 +118,9 @@
 //     each O(log n) per test (about 3 tests when the previous bracket holds,
 //     ~35 bisection steps otherwise).
 //   passes_trap, support_segment: O((D + n + N) log(D + n + N)) (the N + 1
-//     evenly spaced and up to 2 (D + n) critical placements, sorted; about
-//     40 evaluations of the radial function per searched piece), plus
+//     evenly spaced and up to D + n critical placements, sorted; where all
+//     are safe, the pieces' filter in O(D + n) and about 150 evaluations of
+//     the radial function per searched piece, few or none), plus
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
 //   passes_trap, physical: O(n log N + N).
@@ -164,16 +165,32 @@
 //   corners dominate every segment, so at phi = 90 deg the answer is false
 //   for every width > upper of safe_width (and true for every width <= lower),
 //   up to that 1e-9 and rounding, at any `placements`.
-//   An unsafe interval can also surround a smooth minimum of t + M(t): where
-//   L and R move oppositely between two samples, L + R (each end's reach is
-//   a + b tan(beta - c) there) can have its least value strictly inside, and
-//   on a frontier piece t + M(t) is that L + R. So C is also placed at the L
-//   of the least L + R (golden section, to 1e-11 rad) of every such piece
-//   that could hold an unsafe placement: its min L + min R, and its min L
-//   plus the samples' largest R at L >= its max L, both below the width.
+//   An unsafe interval can also start where M is continuous: there
+//   t + M(t) falls through the width along the piece of segments (between
+//   two consecutive samples) that holds the staircase, so L + R equals the
+//   width there and falls as L grows. On such a piece L and R move
+//   oppositely and L + R (each end's reach along m is a + b tan(beta - c)) is
+//   convex or concave in tan(beta - c), with one critical point at most: a
+//   golden-section search finds it, and bisection (to 1e-14 rad) each root
+//   of L + R = width beside it. Where all the placements above are safe, C
+//   is also placed past every root where L + R falls as L grows, at offsets
+//   growing fourfold from the 1e-9 above to the piece's largest L (the
+//   interval can be deep only some way past its start, where L + R is
+//   nearly flat or where another piece takes over), and at the piece's
+//   least L + R. Only pieces that could hold the staircase below the width
+//   are searched: min L + min R below it, max L + max R not, and min L plus
+//   the samples' largest R at L >= max L below it (at a line through a
+//   vertex the piece's own end is its one-sided limit, not the sample).
 //   With these the answer is the exact one up to the tolerances above, not
-//   to the sampling (a fuzzed needle, 1.18e8 long, passed a cut 1.7e-4 wider
-//   than its F without them: a tenth of one evenly spaced step).
+//   to the sampling. Without them a fuzzed needle, 1.18e8 long, passed a
+//   cut 1.7e-4 wider than its F (a tenth of one evenly spaced step), and a
+//   pentagon whose F is set where two pieces cross passed one 5e-4 wider. A
+//   review's 11,930 random cases (stars, needles, slivers, spiky stars,
+//   combs, V shapes; random cut angles) had cuts up to 2e-4 of the part's
+//   size too wide pass; with these placements, on those and 17,880 more, no
+//   cut wider than F by 1e-9 of F plus 1e-9 of the size passes, and only
+//   slivers and needles fail a cut narrower than F, by at most 1.7e-9 of
+//   the size (the bisection's floor of 1e-11 rad).
 // - physical: the hull test of the physical rule above with the cut lines
 //   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
 //   <C, m> along m), from the profile along m.
@@ -248,7 +265,11 @@ class Sweep_model {
     double psi;                 // part-frame angle of the line's forward direction u, in [0, pi]
     std::array<double, 2> u;    // unit vector
     double ahead, behind;       // reach along u and along -u
+    // Their limits as psi approaches the line from below and from above: the reaches themselves, except
+    // on a vertex direction, where the reach is the larger of the two.
+    std::array<double, 2> ahead_limits{}, behind_limits{};
   };
+  std::array<double, 2> one_sided_reaches(double theta, const std::array<double, 2>& u, double reach) const;
   double sector_reach(int sector, const std::array<double, 2>& u) const;
   double reach_at(double theta, const std::array<double, 2>& u) const;
   double reach_from(double theta, const std::array<double, 2>& u, std::size_t& cursor) const;  // ascending theta
@@ -257,9 +278,10 @@ class Sweep_model {
   bool shorter_than_cut(const std::array<double, 2>& m, double width, Safety_rule) const;
   // (L, R) of the support segment on the line at part-frame angle psi, measured along m.
   std::array<double, 2> segment_pair(double psi, const std::array<double, 2>& m) const;
-  void add_least_sum_placements(const std::array<double, 2>& m, const std::vector<std::array<double, 2>>& samples,
-                                const std::vector<std::array<double, 2>>& corners, double width, double tolerance,
-                                std::vector<double>& ts) const;
+  std::vector<double> crossing_placements(const std::array<double, 2>& m,
+                                          const std::vector<std::array<double, 2>>& samples,
+                                          const std::vector<std::array<double, 2>>& corners, double width,
+                                          double tolerance) const;
 
   std::vector<std::array<double, 2>> vertices_;
   Sweep_resolution resolution_;

@@ -789,6 +789,34 @@ TEST_CASE("passes_trap at any cut angle is tight against the safe width at a fin
   CHECK(checked == 256);
 }
 
+TEST_CASE("regression: passes_trap finds unsafe placements where L + R crosses the width between samples",
+          "[trap_check][regression]") {
+  // A review's cases. A pentagon whose F is set where two pieces of segments cross (the one holding the
+  // staircase falls steeply, the next rises): the unsafe placements at a cut 3e-4 wider than F lay within
+  // 2.3e-4 of travel, between evenly spaced steps 1.45e-3 apart, and were missed (at phi = 90 deg too).
+  // Sweeps at 1440 * 1024 and 1440 * 4096 directions bracket its F in [0.58183419, 0.58183438].
+  const Points pentagon = {{0.276, -0.182}, {1.475, -0.101}, {-0.004, 0.399}, {-0.432, 0.278}, {-0.735, -1.128}};
+  const Outline part = make_outline(pentagon, area_centroid(pentagon));
+  const double phi = 2.334, alpha = 1.693, alpha_at_90 = alpha + pi / 2 - phi;
+  for (const double width : {0.5818346, 0.58184, 0.5819797}) {
+    INFO("width " << width);
+    CHECK_FALSE(sweep_passes_trap(part, alpha, phi, width, support));
+    CHECK_FALSE(sweep_passes_trap(part, alpha_at_90, pi / 2, width, support));
+  }
+  CHECK(sweep_passes_trap(part, alpha, phi, 0.5818340, support));
+  CHECK(sweep_passes_trap(part, alpha_at_90, pi / 2, 0.5818340, support));
+  // A sliver 1.1 long and 1e-5 thick, F = 0.7810102071 at this cut: a first version of these placements put
+  // one at the least L + R of a piece whose own segment held C there, to within the tolerance, and failed
+  // cuts 2.3e-7 narrower than F.
+  const Points sliver = {{0.312, -6.241511049932164e-07},  {0.364, 5.5248423278718577e-06},
+                         {-0.272, 1.402072809827601e-06},  {-0.913, -1.0702563907086565e-06},
+                         {-0.44, -1.8999826873778373e-06}, {1.103, -4.7268823961799451e-06}};
+  const Outline thin = make_outline(sliver, area_centroid(sliver));
+  for (const double width : {0.78101010, 0.78100940, 0.780})
+    CHECK(sweep_passes_trap(thin, 0.097, 2.04, width, support));
+  CHECK_FALSE(sweep_passes_trap(thin, 0.097, 2.04, 0.78101030, support));
+}
+
 TEST_CASE("invalid input is rejected", "[trap_check]") {
   const Outline square = make_outline({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {0, 0});
   CHECK_THROWS_AS(sweep_safe_width(Outline{{{0, 0}, {1, 0}}}, 0.0, support), std::invalid_argument);

@@ -11,7 +11,11 @@
 //
 // The combinatorial structure (the star hull's edges, the support cones) is
 // exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
-// size.
+// size for parts up to 10^6 times as long as they are wide (the limit that
+// trap design enforces). Beyond that, rounding in the chords of the long
+// edges shows: on needles 5e7 to 1e10 times as long as wide, a review
+// measured widths up to 1.6e-7 of the size above the brute-force sweep's
+// bounds.
 
 #include <array>
 #include <cstddef>

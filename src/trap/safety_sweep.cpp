@@ -884,10 +884,10 @@ std::vector<double> Sweep_model::crossing_placements(const Vec& m, const std::ve
         (sum(middle) >= width ? above : below) = middle;
       }
       // The unsafe interval that starts at the root can be deep only some way past it (where L + R is
-      // nearly flat, or where another piece takes over): placements at offsets growing fourfold from
-      // `beyond` to the piece's largest L.
+      // nearly flat, or where the next piece takes over, the root lying near this one's end): placements at
+      // offsets growing fourfold from `beyond` up to the width, a few dozen at most.
       const double root = segment_pair(below, m)[0];
-      for (double offset = beyond; root + offset < std::min(width, piece.most_behind + beyond); offset *= 4)
+      for (double offset = beyond; root + offset < width; offset *= 4)
         if (root + offset > 0.0) ts.push_back(root + offset);
     }
     // And at the piece's least L + R, where that is the deepest.

@@ -174,10 +174,9 @@
 //   golden-section search finds it, and bisection (to 1e-14 rad) each root
 //   of L + R = width beside it. Where all the placements above are safe, C
 //   is also placed past every root where L + R falls as L grows, at offsets
-//   growing fourfold from the 1e-9 above to the piece's largest L (the
-//   interval can be deep only some way past its start, where L + R is
-//   nearly flat or where another piece takes over), and at the piece's
-//   least L + R. Only pieces that could hold the staircase below the width
+//   growing fourfold from the 1e-9 above up to the width (the interval can
+//   be deep only some way past its start, where L + R is nearly flat or
+//   where the next piece takes over), and at the piece's least L + R. Only pieces that could hold the staircase below the width
 //   are searched: min L + min R below it, max L + max R not, and min L plus
 //   the samples' largest R at L >= max L below it (at a line through a
 //   vertex the piece's own end is its one-sided limit, not the sample).
@@ -187,10 +186,15 @@
 //   pentagon whose F is set where two pieces cross passed one 5e-4 wider. A
 //   review's 11,930 random cases (stars, needles, slivers, spiky stars,
 //   combs, V shapes; random cut angles) had cuts up to 2e-4 of the part's
-//   size too wide pass; with these placements, on those and 17,880 more, no
-//   cut wider than F by 1e-9 of F plus 1e-9 of the size passes, and only
-//   slivers and needles fail a cut narrower than F, by at most 1.7e-9 of
-//   the size (the bisection's floor of 1e-11 rad).
+//   size too wide pass; with these placements, on those and 17,880 more,
+//   and on 38,770 cases of a second review (C in a notch or a hair inside
+//   the hull, many vertices on one ray, scales 1e+-100 and 1e+-144, up to
+//   4,000 vertices, cut angles near 0.15 and pi - 0.15 rad, vertex
+//   directions and edges along or across the cut normal), no cut wider
+//   than F by more than 1e-9 of the part's size (the offset past each L)
+//   plus its 1e-12 tolerance passes, and only slivers and needles fail a
+//   cut narrower than F, by at most 3e-9 of the size (the bisection's
+//   floor of 1e-11 rad).
 // - physical: the hull test of the physical rule above with the cut lines
 //   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
 //   <C, m> along m), from the profile along m.

@@ -71,9 +71,9 @@ struct Safe_value {
 // `Safe_function::sample_step_degrees()` apart, and closer where F_safe is
 // small against what it can change by between two of them (long thin parts
 // near the orientations that stand them across the track; down to 1/256 of
-// a step, within a budget of 32 evaluations per sample): a piece narrower
-// than that spacing can be missed by the walk (never by `at`, which
-// evaluates directly).
+// a step, where at most an eighth of the intervals need it): a piece
+// narrower than that spacing can be missed by the walk (never by `at`,
+// which evaluates directly).
 struct Safe_piece {
   double begin_degrees = 0;  // alpha, within [0, 180]
   double end_degrees = 0;

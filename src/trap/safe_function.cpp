@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -44,11 +45,14 @@ struct Safe_function::Impl {
   std::vector<Safe_piece> pieces;
 
   // The hull vertex farthest along `sign` * (+x) once turned by alpha: the
-  // largest x, the first in hull order among equal ones. The hull's edge
-  // directions turn monotonically, so the vertex is found by binary search
-  // where they turn past the perpendicular, then settled among its
-  // neighbours by their x (which rounding in the angles cannot move by more
-  // than one vertex): O(log h), not a pass over the hull.
+  // largest x, the first in hull order among equal ones, as a pass over the
+  // hull finds it. The hull's edge directions turn monotonically, so a
+  // binary search where they turn past the perpendicular lands at the
+  // farthest vertex in exact arithmetic; in doubles, on a run of vertices
+  // collinear to rounding, anywhere in the run. So the search goes on from
+  // there both ways while x stays within its rounding of the largest found:
+  // beyond, x falls (it is unimodal along the hull) by more than rounding
+  // can hide. O(log h), plus the run.
   std::size_t extreme_hull_vertex(double alpha, double sign) const {
     const double c = std::cos(alpha), s = std::sin(alpha);
     const std::size_t h = hull.size();
@@ -64,14 +68,16 @@ struct Safe_function::Impl {
         static_cast<std::size_t>(std::lower_bound(edge_angles.begin(), edge_angles.end(), target) - edge_angles.begin()) % h;
     std::size_t best = found;
     double best_x = x_of(found);
-    for (std::size_t step = 1; step <= hull_search_slack && 2 * step < h + 1; ++step)
-      for (const std::size_t i : {(found + step) % h, (found + h - step) % h}) {
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * hull_radius;  // of x, twice over
+    for (const std::size_t step : {std::size_t(1), h - 1})  // ahead along the hull, and back
+      for (std::size_t i = (found + step) % h, k = 1; k < h; i = (i + step) % h, ++k) {
         const double x = x_of(i);
         if (x > best_x || (x == best_x && i < best)) best_x = x, best = i;
+        if (x < best_x - rounding) break;
       }
     return best;
   }
-  static constexpr std::size_t hull_search_slack = 2;
+  double hull_radius = 0;  // the largest distance of a hull vertex from C
   // Direction of each hull edge i (from vertex i to i + 1), radians, made
   // increasing from the first, to rounding (a strictly convex hull turns
   // through one full turn).
@@ -182,40 +188,39 @@ struct Safe_function::Impl {
     return std::nullopt;
   }
 
+  // Whether F_safe could change by more than a quarter of its smaller value
+  // at the ends of [a, b] (it changes by at most 2 radius per radian: a
+  // chord's projection on the track turns no faster); not where both are 0,
+  // where F_safe is 0 throughout, mostly.
+  bool changes_fast(double a, double width_a, double b, double width_b) const {
+    const double change = 2 * hull_radius * (b - a) * degree;
+    return std::max(width_a, width_b) > 0 && change > walk_change_fraction * std::min(width_a, width_b);
+  }
+
   // The orientations the pieces walk starts from: the samples, and between
-  // two of them more where F_safe is small against what it can change by
-  // over their interval (2 radius per radian: a chord's projection on the
-  // track turns no faster). On a long thin part F_safe is small near the
-  // orientations that stand it across the track, and its bounds change
-  // there within a fraction of a sample step: on thirty hexagons to
-  // nonagons with one vertex drawn out 10^2 to 10^7 times, a walk over the
-  // samples alone missed pieces on 12. Intervals are halved level by level
-  // while the change exceeds a quarter of the smaller F_safe at their ends
-  // (not where both are 0: there F_safe is 0 throughout, mostly), down to
-  // 1/256 of a sample step, for as many levels as fit in a budget of
-  // evaluations (so that a part whose F_safe is small everywhere costs a
-  // bounded time, with the same depth everywhere).
+  // two of them more where F_safe changes fast. On a long thin part F_safe is
+  // small near the orientations that stand it across the track, and its
+  // bounds change there within a fraction of a sample step: on thirty
+  // hexagons to nonagons with one vertex drawn out 10^2 to 10^7 times, a
+  // walk over the samples alone missed pieces on 12. Those intervals are
+  // halved level by level, down to 1/256 of a sample step, while they are
+  // few: at most an eighth of a level's (there, under 5%). Where more are,
+  // F_safe is small nearly everywhere (C a hair inside the hull's boundary)
+  // and halving would multiply the walk's cost without a feature to resolve:
+  // the walk then starts from the samples alone. So the walk evaluates at
+  // most about 1.6 times as many starting points as there are samples.
   std::vector<std::pair<double, Safe_value>> walk_start() const {
-    double radius = 0;
-    for (const auto& v : hull) radius = std::max(radius, std::hypot(v[0], v[1]));
     std::vector<std::pair<double, Safe_value>> points;
     for (std::size_t k = 0; k <= sample_count; ++k) {
       const double alpha = k * sample_step_degrees();
       points.emplace_back(alpha, evaluate(alpha));
     }
-    const auto worth_halving = [&](std::size_t i) {
-      const double low = std::min(points[i].second.width, points[i + 1].second.width);
-      const double high = std::max(points[i].second.width, points[i + 1].second.width);
-      const double change = 2 * radius * (points[i + 1].first - points[i].first) * degree;
-      return high > 0 && change > walk_change_fraction * low;
-    };
-    std::size_t budget = walk_refinement_budget;
     for (int level = 0; level < max_walk_refinement; ++level) {
       std::vector<std::size_t> halved;
       for (std::size_t i = 0; i + 1 < points.size(); ++i)
-        if (worth_halving(i)) halved.push_back(i);
-      if (halved.empty() || halved.size() > budget) break;
-      budget -= halved.size();
+        if (changes_fast(points[i].first, points[i].second.width, points[i + 1].first, points[i + 1].second.width))
+          halved.push_back(i);
+      if (halved.empty() || halved.size() > (points.size() - 1) / most_halved_per_level) break;
       std::vector<std::pair<double, Safe_value>> finer;
       finer.reserve(points.size() + halved.size());
       std::size_t next = 0;
@@ -233,20 +238,37 @@ struct Safe_function::Impl {
   }
   static constexpr int max_walk_refinement = 8;
   static constexpr double walk_change_fraction = 0.25;
-  static constexpr std::size_t walk_refinement_budget = 32 * sample_count;
+  static constexpr std::size_t most_halved_per_level = 8;  // one interval in eight
 
   void build_pieces() {
     const std::vector<std::pair<double, Safe_value>> start = walk_start();
     Safe_piece current{0, 0, start.front().second.bound, std::nullopt};
+    // Ends the current piece at `at` (exactly at `exact`, when known) and
+    // begins one bounded by `bound` there.
+    const auto change_to = [&](const Safe_bound& bound, double at, const std::optional<Direction>& exact) {
+      current.end_degrees = at;
+      pieces.push_back(current);
+      current = {at, at, bound, exact};
+    };
     for (std::size_t k = 0; k + 1 < start.size(); ++k) {
-      double low = start[k].first, high = start[k + 1].first;
+      double low = start[k].first;
+      const double high = start[k + 1].first;
       Safe_bound at_low = start[k].second.bound;
       const Safe_bound& at_high = start[k + 1].second.bound;
-      // Walk every change of bound between the two samples, left to right.
+      // The shortcut at a hull edge only where F_safe changes slowly: where
+      // it changes fast, a detour can hide between the two checks it makes.
+      const bool slow = !changes_fast(low, start[k].second.width, high, start[k + 1].second.width);
+      // Walk every change of bound between the two points, left to right.
       while (!same_bound(at_low, at_high)) {
+        if (high - low <= break_tolerance_degrees) {  // too close to halve: the change is at `high`
+          const std::optional<Direction> exact = exact_break(current.bound, at_high, low, high);
+          change_to(at_high, exact ? exact->degrees() : high, exact);
+          break;
+        }
         double a = low, b = high;
         Safe_bound after;
-        if (const std::optional<Break> at_edge = fall_break_at_edge(at_low, low, high, at_high)) {
+        const std::optional<Break> at_edge = slow ? fall_break_at_edge(at_low, low, high, at_high) : std::nullopt;
+        if (at_edge) {
           a = at_edge->before, b = at_edge->after, after = at_edge->bound;
         } else {
           while (b - a > break_tolerance_degrees) {
@@ -259,24 +281,26 @@ struct Safe_function::Impl {
           after = evaluate(b).bound;
         }
         const std::optional<Direction> exact = exact_break(current.bound, after, a, b);
-        const double at = exact ? exact->degrees() : b;
-        current.end_degrees = at;
-        pieces.push_back(current);
+        change_to(after, exact ? exact->degrees() : b, exact);
         low = b;
         at_low = after;
-        current = {at, at, at_low, exact};
-        if (high - low <= break_tolerance_degrees) break;
       }
     }
     current.end_degrees = 180;
     pieces.push_back(current);
     // A bound that holds at a single orientation (a tie exactly at a
-    // sample, such as two vertices level at 0 degrees) is not a piece.
+    // sample, such as two vertices level at 0 degrees) is not a piece: it
+    // goes to the next piece, or, at 180 degrees, to the one before.
     std::vector<Safe_piece> kept;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
-      if (pieces[i].end_degrees <= pieces[i].begin_degrees && i + 1 < pieces.size()) {
+      const bool empty = pieces[i].end_degrees <= pieces[i].begin_degrees;
+      if (empty && i + 1 < pieces.size()) {
         pieces[i + 1].begin_degrees = pieces[i].begin_degrees;
         if (!pieces[i + 1].exact_begin) pieces[i + 1].exact_begin = pieces[i].exact_begin;
+        continue;
+      }
+      if (empty && !kept.empty()) {
+        kept.back().end_degrees = pieces[i].end_degrees;
         continue;
       }
       kept.push_back(pieces[i]);
@@ -290,12 +314,13 @@ Safe_function::Safe_function(const Part& part) : impl_(std::make_shared<Impl>())
   impl_->cone_index = trap_detail::Cone_index(trap_detail::support_cones(impl_->star_hull));
   impl_->hull = trap_detail::about_center_of_mass(part, part.hull());
   const auto& hull = impl_->hull;
+  for (const auto& v : hull) impl_->hull_radius = std::max(impl_->hull_radius, std::hypot(v[0], v[1]));
   for (std::size_t i = 0; i < hull.size(); ++i) {
     const auto& a = hull[i];
     const auto& b = hull[(i + 1) % hull.size()];
     double angle = std::atan2(b[1] - a[1], b[0] - a[0]);
     // (A decrease of more than a half turn is the one wrap; a smaller one
-    // is rounding on nearly collinear edges, which the search's slack covers.)
+    // is rounding on nearly collinear edges, which the search goes past.)
     if (!impl_->edge_angles.empty() && angle < impl_->edge_angles.back() - pi) angle += 2 * pi;
     impl_->edge_angles.push_back(angle);
   }

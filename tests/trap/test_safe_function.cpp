@@ -121,6 +121,31 @@ TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their mi
   }
 }
 
+namespace {
+
+// Whether the pieces name at()'s bound at `count` orientations spread evenly over [begin, end]; says where
+// they do not.
+bool pieces_name_the_bound(const Safe_function& safe, double begin, double end, std::size_t count) {
+  const auto& pieces = safe.pieces();
+  bool all = true;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double alpha = begin + (end - begin) * (k + 0.5) / count;
+    std::size_t piece = 0;
+    while (piece + 1 < pieces.size() && pieces[piece].end_degrees <= alpha) ++piece;
+    const Safe_bound bound = safe.at(alpha).bound, named = pieces[piece].bound;
+    if (bound.kind == named.kind && bound.hull_vertex == named.hull_vertex &&
+        bound.cone.ahead_edge == named.cone.ahead_edge && bound.cone.behind_edge == named.cone.behind_edge &&
+        bound.other_cone.ahead_edge == named.other_cone.ahead_edge &&
+        bound.other_cone.behind_edge == named.other_cone.behind_edge)
+      continue;
+    UNSCOPED_INFO("at " << alpha << " degrees " << safe.describe(bound) << ", but the piece says " << safe.describe(named));
+    all = false;
+  }
+  return all;
+}
+
+}  // namespace
+
 TEST_CASE("the pieces of long thin parts hold their bound between the samples too", "[trap][safe]") {
   // A heptagon and a nonagon, each with one vertex drawn out about 10^3
   // times (generated). Where the long vertex stands across the track, F_safe
@@ -131,26 +156,25 @@ TEST_CASE("the pieces of long thin parts hold their bound between the samples to
   for (const char* name : {"needle_heptagon.json", "needle_nonagon.json"}) {
     const Safe_function safe(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + name));
     const auto& pieces = safe.pieces();
-    const std::size_t count = 64 * Safe_function::sample_count;
-    std::size_t piece = 0, off_piece = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-      const double alpha = 180.0 * (k + 0.5) / count;
-      while (pieces[piece].end_degrees <= alpha) ++piece;
-      const Safe_bound bound = safe.at(alpha).bound, named = pieces[piece].bound;
-      const bool same = bound.kind == named.kind && bound.hull_vertex == named.hull_vertex &&
-                        bound.cone.ahead_edge == named.cone.ahead_edge &&
-                        bound.cone.behind_edge == named.cone.behind_edge &&
-                        bound.other_cone.ahead_edge == named.other_cone.ahead_edge &&
-                        bound.other_cone.behind_edge == named.other_cone.behind_edge;
-      if (!same) {
-        UNSCOPED_INFO(name << ": at " << alpha << " degrees " << safe.describe(bound) << ", but the piece says "
-                           << safe.describe(named));
-        ++off_piece;
-      }
-    }
-    CHECK(off_piece == 0);
+    CHECK(pieces_name_the_bound(safe, 0, 180, 64 * Safe_function::sample_count));
     CHECK(pieces.size() > 12);
   }
+}
+
+TEST_CASE("the pieces keep a change of bound at a sample and within a detour narrower than the walk's spacing",
+          "[trap][safe]") {
+  // Two parts of a review. A comb with C in a notch, whose base vertices tie
+  // exactly at 90 degrees, a sample: the walk found the change to one of
+  // them just below 90 and lost the change back to the other at 90, so one
+  // piece named the wrong vertex over 85 degrees. And an octagon with one
+  // vertex drawn out 10^6 times, whose bound makes a detour of 3e-4 degrees
+  // (falls forward over two vertices, then backward again) that the
+  // shortcut at a hull edge skipped where F_safe changes fast.
+  const Safe_function comb(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/comb_break_at_sample.json"));
+  CHECK(pieces_name_the_bound(comb, 0, 180, 64 * Safe_function::sample_count));
+  for (const Safe_piece& piece : comb.pieces()) CHECK(piece.end_degrees > piece.begin_degrees);
+  const Safe_function needle(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/needle_detour.json"));
+  CHECK(pieces_name_the_bound(needle, 108.8246, 108.8254, 4000));
 }
 
 TEST_CASE("F_safe of a small part far from the origin is that of the same part at the origin", "[trap][safe]") {

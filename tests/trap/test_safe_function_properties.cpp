@@ -223,12 +223,22 @@ TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap
   // the hull's edge directions; a pass over every vertex (largest x along
   // the track, the first in hull order among equal ones) must agree, also
   // where a hull edge stands perpendicular to the track and its two ends
-  // tie, to rounding: there, and a hair either side.
+  // tie, to rounding: there, a hair either side and 1 to 3 ulps off; and on
+  // a run of hull vertices collinear in doubles.
   std::vector<Part> parts;
   for (std::size_t i = 0; i < 90; ++i) parts.push_back(trap_test_part(seed + 2, i).part);
   for (int n : {7, 200, 3000}) parts.push_back(Part(polygonal_ellipse(n)));
   for (const char* file : {"needle_heptagon.json", "needle_nonagon.json", "needle_on_arc_end.json"})
     parts.push_back(load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + file));
+  {
+    // (A review's.) 401 hull vertices on a parabola of sagitta j^2 / 10^20, exactly convex but collinear in
+    // doubles, on a triangle: the binary search lands anywhere in the run, up to 130 vertices off.
+    std::vector<Rational_point> parabola;
+    for (int j = 200; j >= -200; --j)
+      parabola.push_back({Rational(j), Rational(-j * j, 1) / Rational("100000000000000000000") + 1000});
+    parabola.push_back({Rational(0), Rational(-1000)});
+    parts.push_back(Part(parabola));
+  }
   std::size_t falls = 0;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const Part& part = parts[p];
@@ -241,8 +251,12 @@ TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap
       const auto& a = hull[e];
       const auto& b = hull[(e + 1) % hull.size()];
       const double edge = std::atan2(b[1] - a[1], b[0] - a[0]) / degree;
-      for (const double perpendicular : {90 - edge, 270 - edge})
+      for (const double perpendicular : {90 - edge, 270 - edge}) {
         for (const double offset : {0.0, 1e-9, -1e-9, 1e-13, -1e-13}) alphas.push_back(perpendicular + offset);
+        double below = perpendicular, above = perpendicular;
+        for (int ulp = 0; ulp < 3; ++ulp)
+          alphas.push_back(below = std::nextafter(below, -1e3)), alphas.push_back(above = std::nextafter(above, 1e3));
+      }
     }
     for (const double alpha : alphas) {
       const Safe_value value = safe.at(alpha);

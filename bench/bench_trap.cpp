@@ -1,6 +1,6 @@
 // Times the guillotine-trap pipeline against part size: building the safe
 // function (star hull and support cones), one evaluation of F_safe, its
-// table of samples over half a turn, the design (search and brute-force
+// table of samples over half a turn, its pieces, the design (search and brute-force
 // check), and the brute-force sweep's own cost per orientation. Prints a
 // Markdown table of medians with a fitted growth exponent per column
 // (docs/PERFORMANCE.md keeps the latest one).
@@ -51,16 +51,27 @@ double median_seconds(int repetitions, const std::function<void()>& prepare, con
 struct Row {
   std::string shape;
   std::size_t vertices = 0, stable = 0, cones = 0;
-  double build = 0, evaluation = 0, table = 0, design = 0, check = 0, sweep = 0;
+  double build = 0, evaluation = 0, table = 0, pieces = 0, design = 0, check = 0, sweep = 0;
+  std::size_t piece_count = 0;
   std::string outcome;
 };
 
-enum Column { build_column, evaluation_column, table_column, design_column, total_column, check_column, sweep_column };
+enum Column {
+  build_column,
+  evaluation_column,
+  table_column,
+  pieces_column,
+  design_column,
+  total_column,
+  check_column,
+  sweep_column
+};
 double column(const Row& r, int c) {
   switch (c) {
     case build_column: return r.build;
     case evaluation_column: return r.evaluation;
     case table_column: return r.table;
+    case pieces_column: return r.pieces;
     case design_column: return r.design;
     case total_column: return r.design > 0 ? r.build + r.table + r.design : 0;
     case check_column: return r.check;
@@ -96,6 +107,7 @@ Row time_part(const bench::Outline& outline, int repetitions, bool with_design) 
                      for (int k = 0; k < 100; ++k) sink = sink + (*safe)(1.8 * k + 0.3);
                    }) / 100;
   row.table = median_seconds(repetitions, [&] { safe.emplace(part); }, [&] { sink = sink + safe->samples()[0]; });
+  row.pieces = median_seconds(repetitions, [&] { safe.emplace(part); }, [&] { row.piece_count = safe->pieces().size(); });
   const trap_check::Outline sweep_outline{trap_detail::about_center_of_mass(part, part.vertices())};
   const auto sweep_once = [&] {
     sink = sink + trap_check::sweep_safe_width(sweep_outline, 0.3, trap_check::Safety_rule::support_segment).lower;
@@ -177,20 +189,22 @@ int main(int argc, char** argv) {
   out << "\nColumns: *build* is `Safe_function`'s constructor (exact star hull, support cones, the cones listed "
          "per arc of orientations); *F_safe* one evaluation at one orientation; *table* its "
       << Safe_function::sample_count
-      << " samples over half a turn (built once, on the first design); *design* `design_guillotine_trap` with "
+      << " samples over half a turn (built once, on the first design); *pieces* the walk that lists its pieces "
+         "(`Safe_function::pieces`, how many in brackets; not part of a design); *design* `design_guillotine_trap` with "
          "the table built (the search, then the brute-force check of every stable orientation); *whole* = build + "
          "table + design; *check* the brute-force check alone (`check_guillotine_trap`); *sweep* one brute-force "
          "`sweep_safe_width` query (support rule, default resolution) on its ray model, built beforehand. The growth exponent is the least-squares slope of "
          "log time against log vertices.\n\n";
-  out << "| outline | vertices | stable | cones | build | F_safe | table | design | whole | check | sweep | result |\n";
-  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  out << "| outline | vertices | stable | cones | build | F_safe | table | pieces | design | whole | check | sweep | result |\n";
+  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const char* shape : {"ellipse", "star"}) {
     bool any = false;
     for (const auto& r : rows) {
       if (r.shape != shape) continue;
       any = true;
       out << "| " << r.shape << " | " << r.vertices << " | " << r.stable << " | " << r.cones << " | " << ms(r.build)
-          << " | " << ms(r.evaluation) << " | " << ms(r.table) << " | " << (r.design > 0 ? ms(r.design) : "–") << " | "
+          << " | " << ms(r.evaluation) << " | " << ms(r.table) << " | " << ms(r.pieces) << " (" << r.piece_count
+          << ") | " << (r.design > 0 ? ms(r.design) : "–") << " | "
           << (r.design > 0 ? ms(r.build + r.table + r.design) : "–") << " | " << (r.check > 0 ? ms(r.check) : "–")
           << " | " << ms(r.sweep)
           << " | " << r.outcome << " |\n";

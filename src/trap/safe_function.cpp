@@ -159,9 +159,9 @@ struct Safe_function::Impl {
   // Where a fall over one hull vertex gives way to a fall over a neighbour
   // in [low, high]: where the hull edge between them stands perpendicular to
   // the track (exact_break), mostly the next change of bound on a convex
-  // part. When the bounds within break_tolerance_degrees either side of it
-  // say so, the walk takes that bracket instead of bisecting for one (two
-  // evaluations instead of some twenty).
+  // part. When the bounds within break_tolerance_degrees either side of it,
+  // and halfway there, say so, the walk takes that bracket instead of
+  // bisecting for one (three evaluations instead of some twenty).
   std::optional<Break> fall_break_at_edge(const Safe_bound& at_low, double low, double high,
                                           const Safe_bound& at_high) const {
     if (at_low.kind != Safe_bound_kind::fall_forward && at_low.kind != Safe_bound_kind::fall_backward)

@@ -805,8 +805,8 @@ Pair Sweep_model::segment_pair(double psi, const Vec& m) const {
 // interval that starts where M(t) is continuous starts at such a root, on the piece that holds the staircase
 // there, where L + R falls as L grows (see the header). This finds those roots on the pieces that could hold
 // the staircase below the width (L and R moving oppositely; min L + min R below the width and max L + max R
-// not; min L plus the samples' largest R at L >= max L below it), and returns placements past them,
-// ascending.
+// not; min L plus the samples' largest R at L >= max L below it), and returns placements past them, and at
+// each such piece's least L + R where that is below the width, ascending.
 std::vector<double> Sweep_model::crossing_placements(const Vec& m, const std::vector<Pair>& samples,
                                                      const std::vector<Pair>& corners, double width,
                                                      double tolerance) const {
@@ -1045,7 +1045,7 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
   // the L of the last segment in reach, which is a sample's: between consecutive samples L and R are
   // monotone, so the extremes are at the samples), an unsafe interval can start, as short as g - F where g
   // is only a little above F, so that evenly spaced placements alone step over it. Where all of those are
-  // safe, the placements just beyond the crossings of L + R with the width between samples (where an unsafe
+  // safe, the placements past the crossings of L + R with the width between samples (where an unsafe
   // interval starts with M continuous) are tested too.
   const double beyond = critical_placement_offset * scale_;
   std::vector<double> ts;

@@ -176,10 +176,11 @@
 //   is also placed past every root where L + R falls as L grows, at offsets
 //   growing fourfold from the 1e-9 above up to the width (the interval can
 //   be deep only some way past its start, where L + R is nearly flat or
-//   where the next piece takes over), and at the piece's least L + R. Only pieces that could hold the staircase below the width
-//   are searched: min L + min R below it, max L + max R not, and min L plus
-//   the samples' largest R at L >= max L below it (at a line through a
-//   vertex the piece's own end is its one-sided limit, not the sample).
+//   where the next piece takes over), and at the piece's least L + R. Only
+//   pieces that could hold the staircase below the width are searched:
+//   min L + min R below it, max L + max R not, and min L plus the samples'
+//   largest R at L >= max L below it (at a line through a vertex the
+//   piece's own end is its one-sided limit, not the sample).
 //   With these the answer is the exact one up to the tolerances above, not
 //   to the sampling. Without them a fuzzed needle, 1.18e8 long, passed a
 //   cut 1.7e-4 wider than its F (a tenth of one evenly spaced step), and a
@@ -273,6 +274,8 @@ class Sweep_model {
     // on a vertex direction, where the reach is the larger of the two.
     std::array<double, 2> ahead_limits{}, behind_limits{};
   };
+  // The limits of the reach on the ray theta (direction u) from below and from above, `reach` off a vertex
+  // direction.
   std::array<double, 2> one_sided_reaches(double theta, const std::array<double, 2>& u, double reach) const;
   double sector_reach(int sector, const std::array<double, 2>& u) const;
   double reach_at(double theta, const std::array<double, 2>& u) const;
@@ -282,6 +285,7 @@ class Sweep_model {
   bool shorter_than_cut(const std::array<double, 2>& m, double width, Safety_rule) const;
   // (L, R) of the support segment on the line at part-frame angle psi, measured along m.
   std::array<double, 2> segment_pair(double psi, const std::array<double, 2>& m) const;
+  // passes_trap's placements past the crossings of L + R with the width between samples (see the .cpp).
   std::vector<double> crossing_placements(const std::array<double, 2>& m,
                                           const std::vector<std::array<double, 2>>& samples,
                                           const std::vector<std::array<double, 2>>& corners, double width,

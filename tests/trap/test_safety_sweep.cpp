@@ -758,9 +758,9 @@ const Points needle_hexagon = {{11, 0}, {5, 8.660254}, {-5, 8.660254}, {-1180000
                                {5, -80254}};
 
 TEST_CASE("passes_trap at any cut angle is tight against the safe width at a finer resolution", "[trap_check]") {
-  // The direct test's placements include the L of the least L + R inside every piece between samples that
-  // could hold an unsafe placement, so at the default resolution it is as tight as the bounds of a sweep
-  // with 64 times the directions: margins of 1e-4 (the default bounds are up to 1e-3 of the part wide).
+  // The direct test places C past every crossing of L + R with the width between samples where an unsafe
+  // stretch can start, so at the default resolution it is as tight as the bounds of a sweep with 64 times
+  // the directions: margins of 1e-6 (the default bounds are up to 1e-3 of the part wide).
   const Outline hexagon = make_outline(needle_hexagon, area_centroid(needle_hexagon));
   const double hexagon_alpha = 0.038968 * pi / 180, hexagon_phi = 44.979 * pi / 180;
   {

@@ -11,11 +11,11 @@
 //
 // The combinatorial structure (the star hull's edges, the support cones) is
 // exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
-// size for parts up to 10^6 times as long as they are wide (the limit that
-// trap design enforces). Beyond that, rounding in the chords of the long
-// edges shows: on needles 5e7 to 1e10 times as long as wide, a review
-// measured widths up to 1.6e-7 of the size above the brute-force sweep's
-// bounds.
+// size on compact parts. Rounding grows with how long and thin the part is:
+// against the brute-force sweep's bounds, on needles, widths came out up to
+// 8e-11 of the size too wide at 10^5 times as long as wide, 1e-8 at 10^7
+// and 1.6e-7 at 5 10^7. Trap design refuses parts beyond 10^6 and takes
+// widths within 1e-6 of the diameter for ties.
 
 #include <array>
 #include <cstddef>

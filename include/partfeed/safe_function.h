@@ -60,6 +60,17 @@ struct Safe_bound {
   Support_cone_edges other_cone;   // topple_between: the cone reaching ahead of C
 };
 
+// The same edges, the same feature (every field equal: the fields a kind
+// leaves unused keep the values an evaluation gives them).
+inline bool operator==(const Support_cone_edges& a, const Support_cone_edges& b) {
+  return a.ahead_edge == b.ahead_edge && a.behind_edge == b.behind_edge;
+}
+inline bool operator!=(const Support_cone_edges& a, const Support_cone_edges& b) { return !(a == b); }
+inline bool operator==(const Safe_bound& a, const Safe_bound& b) {
+  return a.kind == b.kind && a.hull_vertex == b.hull_vertex && a.cone == b.cone && a.other_cone == b.other_cone;
+}
+inline bool operator!=(const Safe_bound& a, const Safe_bound& b) { return !(a == b); }
+
 struct Safe_value {
   double width = 0;  // F_safe, input units, >= 0
   Safe_bound bound;

@@ -24,12 +24,6 @@ constexpr double degree = pi / 180;
 
 long edge_id(std::size_t edge) { return edge == no_edge ? -1 : static_cast<long>(edge); }
 
-bool same_bound(const Safe_bound& a, const Safe_bound& b) {
-  return a.kind == b.kind && a.hull_vertex == b.hull_vertex && a.cone.ahead_edge == b.cone.ahead_edge &&
-         a.cone.behind_edge == b.cone.behind_edge && a.other_cone.ahead_edge == b.other_cone.ahead_edge &&
-         a.other_cone.behind_edge == b.other_cone.behind_edge;
-}
-
 }  // namespace
 
 struct Safe_function::Impl {
@@ -176,13 +170,13 @@ struct Safe_function::Impl {
       const double before = std::max(low, at - 0.5 * break_tolerance_degrees);
       const double after = std::min(high, at + 0.5 * break_tolerance_degrees);
       if (!(before < after)) continue;
-      if (before > low && !same_bound(evaluate(before).bound, at_low)) continue;
-      if (!same_bound(after < high ? evaluate(after).bound : at_high, next)) continue;
+      if (before > low && evaluate(before).bound != at_low) continue;
+      if ((after < high ? evaluate(after).bound : at_high) != next) continue;
       // Bisection might find another change before this one; so might this
       // shortcut, but not where the bound between `low` and the bracket is
       // another, as at the middle of the way there.
       const double middle = 0.5 * (low + before);
-      if (before - low > break_tolerance_degrees && !same_bound(evaluate(middle).bound, at_low)) continue;
+      if (before - low > break_tolerance_degrees && evaluate(middle).bound != at_low) continue;
       return Break{before, after, next};
     }
     return std::nullopt;
@@ -259,7 +253,7 @@ struct Safe_function::Impl {
       // it changes fast, a detour can hide between the two checks it makes.
       const bool slow = !changes_fast(low, start[k].second.width, high, start[k + 1].second.width);
       // Walk every change of bound between the two points, left to right.
-      while (!same_bound(at_low, at_high)) {
+      while (at_low != at_high) {
         if (high - low <= break_tolerance_degrees) {  // too close to halve: the change is at `high`
           const std::optional<Direction> exact = exact_break(current.bound, at_high, low, high);
           change_to(at_high, exact ? exact->degrees() : high, exact);
@@ -273,7 +267,7 @@ struct Safe_function::Impl {
         } else {
           while (b - a > break_tolerance_degrees) {
             const double middle = 0.5 * (a + b);
-            if (same_bound(evaluate(middle).bound, at_low))
+            if (evaluate(middle).bound == at_low)
               a = middle;
             else
               b = middle;

@@ -110,6 +110,7 @@ TEST_CASE("the pieces of F_safe cover half a turn and name the bound at their mi
     for (std::size_t i = 0; i < pieces.size(); ++i) {
       INFO(name << " piece " << i);
       if (i > 0) CHECK(pieces[i].begin_degrees == pieces[i - 1].end_degrees);
+      if (i > 0) CHECK(pieces[i].bound != pieces[i - 1].bound);  // maximal: neighbours differ
       CHECK(pieces[i].end_degrees >= pieces[i].begin_degrees);
       if (pieces[i].end_degrees - pieces[i].begin_degrees > 1e-5) {
         const Safe_value middle = safe.at(0.5 * (pieces[i].begin_degrees + pieces[i].end_degrees));
@@ -133,11 +134,7 @@ bool pieces_name_the_bound(const Safe_function& safe, double begin, double end, 
     std::size_t piece = 0;
     while (piece + 1 < pieces.size() && pieces[piece].end_degrees <= alpha) ++piece;
     const Safe_bound bound = safe.at(alpha).bound, named = pieces[piece].bound;
-    if (bound.kind == named.kind && bound.hull_vertex == named.hull_vertex &&
-        bound.cone.ahead_edge == named.cone.ahead_edge && bound.cone.behind_edge == named.cone.behind_edge &&
-        bound.other_cone.ahead_edge == named.other_cone.ahead_edge &&
-        bound.other_cone.behind_edge == named.other_cone.behind_edge)
-      continue;
+    if (bound == named) continue;
     UNSCOPED_INFO("at " << alpha << " degrees " << safe.describe(bound) << ", but the piece says " << safe.describe(named));
     all = false;
   }

@@ -885,7 +885,8 @@ std::vector<double> Sweep_model::crossing_placements(const Vec& m, const std::ve
       }
       // The unsafe interval that starts at the root can be deep only some way past it (where L + R is
       // nearly flat, or where the next piece takes over, the root lying near this one's end): placements at
-      // offsets growing fourfold from `beyond` up to the width, a few dozen at most.
+      // offsets growing fourfold from `beyond` (1e-9 of the size) up to the width: 16 at most, since a cut
+      // wider than the part along m fails on its extents first.
       const double root = segment_pair(below, m)[0];
       for (double offset = beyond; root + offset < width; offset *= 4)
         if (root + offset > 0.0) ts.push_back(root + offset);

@@ -148,6 +148,18 @@ Star_hull build_star_hull(const Part& part) {
   }
 
   // Numeric pieces, merged where the same edge continues.
+  const auto approximate = [&](const exact::Vector& v) { return Plane_vector{coordinates(v.x()), coordinates(v.y())}; };
+  // The distance from C along event k's direction to the piece's edge: a
+  // vertex's own where the edge ends on that ray.
+  const auto at_event = [&](const Radial_piece& piece, std::size_t k) {
+    if (piece.edge == none) return 0.0;
+    for (const std::size_t i : {piece.edge, (piece.edge + 1) % n})
+      if (event_of[i] == k) {
+        const Plane_vector v = approximate(from_c[i]);
+        return std::hypot(v.x, v.y);
+      }
+    return radial_distance(piece, approximate(event_vector[k]));
+  };
   Star_hull hull;
   for (std::size_t k = 0; k < events; ++k) {
     double begin = event_angle[k];
@@ -157,17 +169,21 @@ Star_hull build_star_hull(const Part& part) {
       hull.pieces.back().end = end;
       continue;
     }
+    if (!hull.pieces.empty()) hull.pieces.back().at_end = at_event(hull.pieces.back(), k);
     Radial_piece piece;
     piece.begin = begin;
     piece.end = end;
     piece.edge = farthest[k];
+    piece.begin_direction = approximate(event_vector[k]);
     if (piece.edge != none) {
       const std::size_t i = piece.edge;
       const exact::Vector edge = from_c[(i + 1) % n] - from_c[i];
-      const double ex = coordinates(edge.x()), ey = coordinates(edge.y());
+      piece.edge_start = approximate(from_c[i]);
+      piece.edge_vector = approximate(edge);
+      const double ex = piece.edge_vector.x, ey = piece.edge_vector.y;
       const double length = std::hypot(ex, ey);
       double nx = ey / length, ny = -ex / length;
-      double distance = nx * coordinates(from_c[i].x()) + ny * coordinates(from_c[i].y());
+      double distance = nx * piece.edge_start.x + ny * piece.edge_start.y;
       if (distance < 0) {
         nx = -nx;
         ny = -ny;
@@ -176,11 +192,17 @@ Star_hull build_star_hull(const Part& part) {
       piece.normal = std::atan2(ny, nx);
       piece.distance = distance;
     }
+    piece.at_begin = at_event(piece, k);
     hull.pieces.push_back(piece);
   }
+  hull.pieces.back().at_end = at_event(hull.pieces.back(), 0);
   if (hull.pieces.size() > 1 && hull.pieces.front().edge == hull.pieces.back().edge &&
       hull.pieces.front().edge != none) {
-    hull.pieces.front().begin = hull.pieces.back().begin - two_pi;
+    Radial_piece& front = hull.pieces.front();
+    const Radial_piece& back = hull.pieces.back();
+    front.begin = back.begin - two_pi;
+    front.begin_direction = back.begin_direction;
+    front.at_begin = back.at_begin;
     hull.pieces.pop_back();
   }
 
@@ -190,6 +212,13 @@ Star_hull build_star_hull(const Part& part) {
 double radial_distance(const Radial_piece& piece, double theta) {
   if (piece.edge == no_edge) return 0;
   return piece.distance / std::cos(theta - piece.normal);
+}
+
+double radial_distance(const Radial_piece& piece, const Plane_vector& direction) {
+  if (piece.edge == no_edge) return 0;
+  const auto cross = [](const Plane_vector& a, const Plane_vector& b) { return a.x * b.y - a.y * b.x; };
+  return cross(piece.edge_start, piece.edge_vector) / cross(direction, piece.edge_vector) *
+         std::hypot(direction.x, direction.y);
 }
 
 }  // namespace partfeed::trap_detail

@@ -16,6 +16,10 @@ namespace partfeed::trap_detail {
 // notch), so that end of a support segment is C itself.
 constexpr std::size_t no_edge = static_cast<std::size_t>(-1);
 
+struct Plane_vector {
+  double x = 0, y = 0;
+};
+
 // On the open angular interval (begin, end), the farthest boundary point in
 // direction theta lies on `edge` (from Part::vertices()[edge] to the next
 // vertex), at distance distance / cos(theta - normal) from C.
@@ -25,6 +29,13 @@ struct Radial_piece {
   std::size_t edge = no_edge;
   double normal = 0;    // outward normal angle of the edge's line, radians
   double distance = 0;  // distance from C to the edge's line (> 0)
+  // The support cones' end chords end at these distances, so they are not
+  // taken from the angles: where a ray meets an edge almost edge-on (as rays
+  // from C do on long thin parts) distance / cos(theta - normal) is badly
+  // conditioned, and came out 1e-8 of the size too long at 10^7:1.
+  Plane_vector begin_direction;    // from C along begin: the vertex there (doubles)
+  double at_begin = 0, at_end = 0;  // the distance from C along begin and end (where a vertex lies there, its own)
+  Plane_vector edge_start, edge_vector;  // the edge's line: from C to its first vertex, and along it (doubles)
 };
 
 struct Star_hull {
@@ -37,5 +48,10 @@ Star_hull build_star_hull(const Part& part);
 
 // Distance from C to the star hull's boundary in direction theta on `piece`.
 double radial_distance(const Radial_piece& piece, double theta);
+// The same along the direction of `direction` (any length), from the edge's
+// line: det(start, edge) / det(direction, edge) lengths of it, which, unlike
+// the angle, rounding turns by no more than a few units in the last place
+// of the direction's own coordinates.
+double radial_distance(const Radial_piece& piece, const Plane_vector& direction);
 
 }  // namespace partfeed::trap_detail

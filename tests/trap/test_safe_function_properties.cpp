@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <string>
@@ -80,6 +81,41 @@ TEST_CASE("F_safe lies within the sweep's bounds on a sawtooth with many vertice
     INFO("alpha " << alpha << ": F_safe " << width << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
     CHECK(width >= bounds.lower - slack);
     CHECK(width <= bounds.upper + slack);
+  }
+}
+
+TEST_CASE("F_safe of long thin parts lies within the sweep's bounds to 1e-12 of their size", "[trap][property]") {
+  // A nonagon with one vertex drawn out 10^3 to 10^9 times (a review's
+  // part): rays from C meet its long edges almost edge-on, and the cones'
+  // end chords taken from rounded angles made F_safe up to 1.8e-11 of the
+  // size too wide at 10^4:1 and 1e-8 at 10^7:1, wider than the part's own
+  // extent where it falls. The sweep's bounds already allow 1e-12 of the
+  // size for rounding; this allows as much again.
+  const std::vector<std::array<double, 2>> nonagon = {
+      {-0.52847393348790117, -0.17922200285808446}, {-0.66696159722743642, -0.62538493554290053}, {0, 0},
+      {0.24673502961336796, -0.34657768201765482},  {0.51819600040582581, -0.036862843476891352},
+      {1.0636270974056277, 0.74047141392910465},    {0.15543735288374436, 1.2181515117797252},
+      {-0.26128996958105027, 1.0846507352004657},   {-0.3344768167091654, 0.15398437270147453}};
+  Rng rng(seed);
+  for (const double aspect : {1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9}) {
+    std::vector<Rational_point> outline;
+    for (const auto& [x, y] : nonagon) outline.push_back({Rational(x), Rational(y)});
+    const double length = 1.7 * aspect;
+    outline[2] = {Rational(length * 0.99992), Rational(-length * 0.0124)};
+    const Part part(outline);
+    const Safe_function safe(part);
+    const trap_check::Outline sweep = sweep_outline(part);
+    const double slack = 1e-12 * part.diameter();
+    for (int k = 0; k < 100; ++k) {
+      const double alpha = 180 * uniform_unit(rng);
+      const double width = safe(alpha);
+      const trap_check::Width_bounds bounds =
+          trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
+      INFO("drawn out " << aspect << " times, at alpha " << std::setprecision(17) << alpha << ": F_safe " << width
+                        << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
+      CHECK(width >= bounds.lower - slack);
+      CHECK(width <= bounds.upper + slack);
+    }
   }
 }
 

@@ -32,6 +32,9 @@ constexpr double degree = pi / 180;
 // Leads below this fraction of the part's diameter are ties: below what the
 // brute-force check resolves, and of no use in a workshop.
 constexpr double lead_resolution = 1e-6;
+// Leads closer than this fraction of the part's radius are equal to the
+// evaluation's rounding (1e-12 of the size on compact parts).
+constexpr double rounding_tie = 1e-9;
 // Direct evaluations of F_safe after which the search over shifts stops
 // halving intervals for one orientation and settles for what it has found
 // (the grid scan and the refinement of the best candidates come on top).
@@ -473,6 +476,18 @@ Shift_scan scan_shifts(const Shift_search& search, const Allowed_shifts& allowed
     found.push_back({refined, search.direct(refined).lead()});
   }
   std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  // On a mirror-symmetric part phi and 180 - phi are as good, and which the
+  // search finds first turns on the last bits of F_safe (it keeps only leads
+  // better than the best found). So the mirror of the best shift is
+  // evaluated too, and where its lead is within rounding of the best, the
+  // cut below 90 degrees goes first: the design no longer turns on them.
+  if (!found.empty() && found.front().second > least_lead) {
+    const double best = found.front().first, mirror = -best;
+    if (best < -step && mirror >= allowed.lowest && mirror <= allowed.highest) {
+      const double lead = search.direct(mirror).lead();
+      if (lead >= found.front().second - rounding_tie * radius) found.insert(found.begin(), {mirror, lead});
+    }
+  }
   for (std::size_t k = 0; k < found.size() && scan.ranked.size() < refinement_candidates; ++k)
     if (scan.ranked.empty() || std::fabs(found[k].first - scan.ranked.back().first) > step)
       scan.ranked.push_back({found[k].first, search.direct(found[k].first)});

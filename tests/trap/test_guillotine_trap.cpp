@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "partfeed/errors.h"
 #include "partfeed/guillotine_trap.h"
@@ -97,6 +98,23 @@ TEST_CASE("every orientation of the triangle and the fork either gets a verified
         CHECK(!d.message.empty());
       }
     }
+  }
+}
+
+TEST_CASE("an orientation that the part's mirror symmetry keeps gets the cut below 90 degrees", "[trap][design]") {
+  // The mirror turns a trap at phi into one at 180 - phi that feeds as well:
+  // which of the two the search met first turned on the last bits of F_safe
+  // (the triangle on its base got 149.04 degrees; with the support cones'
+  // end chords rounded differently, the fork got 153.75 instead of 26.25).
+  for (const auto& [name, orientation] : {std::pair<const char*, int>{"triangle.json", 3}, {"fork_pointed.json", 1}}) {
+    const Example e(name);
+    Trap_options options;
+    options.orientation = orientation;
+    const Trap_design d = e.design(options);
+    INFO(name << " orientation " << orientation << ": " << d.message);
+    REQUIRE(d.status == Trap_status::designed);
+    CHECK(d.trap.phi_degrees < 90);
+    CHECK(check_guillotine_trap(e.part, e.push, 180 - d.trap.phi_degrees, d.trap.width).feeds(orientation));
   }
 }
 

@@ -348,8 +348,8 @@ std::vector<std::array<double, 2>> Safe_function::star_hull_outline() const {
     if (outline.empty() || outline.back() != p) outline.push_back(p);
   };
   for (const auto& piece : impl_->star_hull.pieces) {
-    add(trap_detail::radial_distance(piece, piece.begin), piece.begin);
-    add(trap_detail::radial_distance(piece, piece.end), piece.end);
+    add(piece.at_begin, piece.begin);
+    add(piece.at_end, piece.end);
   }
   return outline;
 }

@@ -209,11 +209,6 @@ Star_hull build_star_hull(const Part& part) {
   return hull;
 }
 
-double radial_distance(const Radial_piece& piece, double theta) {
-  if (piece.edge == no_edge) return 0;
-  return piece.distance / std::cos(theta - piece.normal);
-}
-
 double radial_distance(const Radial_piece& piece, const Plane_vector& direction) {
   if (piece.edge == no_edge) return 0;
   const auto cross = [](const Plane_vector& a, const Plane_vector& b) { return a.x * b.y - a.y * b.x; };

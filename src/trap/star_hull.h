@@ -46,12 +46,10 @@ struct Star_hull {
 
 Star_hull build_star_hull(const Part& part);
 
-// Distance from C to the star hull's boundary in direction theta on `piece`.
-double radial_distance(const Radial_piece& piece, double theta);
-// The same along the direction of `direction` (any length), from the edge's
-// line: det(start, edge) / det(direction, edge) lengths of it, which, unlike
-// the angle, rounding turns by no more than a few units in the last place
-// of the direction's own coordinates.
+// Distance from C to the star hull's boundary on `piece` along `direction`
+// (any length), from the edge's line: det(start, edge) / det(direction,
+// edge) lengths of it. (Not from an angle: rounding turns a vector by no
+// more than a few units in the last place of its own coordinates.)
 double radial_distance(const Radial_piece& piece, const Plane_vector& direction);
 
 }  // namespace partfeed::trap_detail

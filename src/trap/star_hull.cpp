@@ -189,7 +189,7 @@ Star_hull build_star_hull(const Part& part) {
         ny = -ny;
         distance = -distance;
       }
-      piece.normal = std::atan2(ny, nx);
+      piece.normal = {nx, ny};
       piece.distance = distance;
     }
     piece.at_begin = at_event(piece, k);

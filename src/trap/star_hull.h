@@ -22,17 +22,17 @@ struct Plane_vector {
 
 // On the open angular interval (begin, end), the farthest boundary point in
 // direction theta lies on `edge` (from Part::vertices()[edge] to the next
-// vertex), at distance distance / cos(theta - normal) from C.
+// vertex), at distance distance / (u(theta) . normal) from C.
 struct Radial_piece {
   double begin = 0;  // radians, part frame; end > begin, end - begin < pi
   double end = 0;
   std::size_t edge = no_edge;
-  double normal = 0;    // outward normal angle of the edge's line, radians
+  Plane_vector normal;  // the unit outward normal of the edge's line
   double distance = 0;  // distance from C to the edge's line (> 0)
   // The support cones' end chords end at these distances, so they are not
   // taken from the angles: where a ray meets an edge almost edge-on (as rays
-  // from C do on long thin parts) distance / cos(theta - normal) is badly
-  // conditioned, and came out 1e-8 of the size too long at 10^7:1.
+  // from C do on long thin parts) distance / cos(theta - normal angle) is
+  // badly conditioned, and came out 1e-8 of the size too long at 10^7:1.
   Plane_vector begin_direction;    // from C along begin: the vertex there (doubles)
   double at_begin = 0, at_end = 0;  // the distance from C along begin and end (where a vertex lies there, its own)
   Plane_vector edge_start, edge_vector;  // the edge's line: from C to its first vertex, and along it (doubles)

@@ -67,8 +67,8 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     cone.behind = pieces[behind];
     cone.begin_direction = {std::cos(cone.begin), std::sin(cone.begin)};
     cone.end_direction = {std::cos(cone.end), std::sin(cone.end)};
-    cone.ahead_normal = {std::cos(cone.ahead.normal), std::sin(cone.ahead.normal)};
-    cone.behind_normal = {std::cos(cone.behind.normal), std::sin(cone.behind.normal)};
+    cone.ahead_normal = {cone.ahead.normal.x, cone.ahead.normal.y};
+    cone.behind_normal = {cone.behind.normal.x, cone.behind.normal.y};
     // Where a piece ends at the cone's end, its own distance there (a
     // vertex's, where one lies there); else the distance along the break.
     const auto opposite = [](const Plane_vector& u) { return Plane_vector{-u.x, -u.y}; };

@@ -25,7 +25,7 @@ struct Support_cone {
     double x = 1, y = 0;
   };
   Unit begin_direction, end_direction;   // u(begin), u(end)
-  Unit ahead_normal, behind_normal;      // u(normal) of the two edges' lines
+  Unit ahead_normal, behind_normal;      // the two edges' lines' unit normals
   double ahead_at_begin = 0, ahead_at_end = 0;    // distance from C to the star hull at begin, end
   double behind_at_begin = 0, behind_at_end = 0;  // the same at begin + pi, end + pi
   // The largest of those four: no end of the cone's chords lies farther

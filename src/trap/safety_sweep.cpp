@@ -325,6 +325,61 @@ class Profile {
   double max_x() const { return xs_.back(); }
   const std::vector<double>& abscissae() const { return xs_; }
 
+  // The placements t in (0, width) of a cut `width` wide (near cut line t
+  // behind C, far one width - t ahead) at which the physical test is least
+  // safe, so that an unsafe stretch of travel, however short, holds one of
+  // them. Between consecutive placements at which a cut line meets a vertex,
+  // each line crosses one slab: its highest point seen from C has slope
+  // y0 / t - k behind (y = y0 + k x the slab's top edge at x = -t) and
+  // z0 / s + k' ahead (s = width - t), and the hull of the two sides holds C
+  // above it iff max(Vb, y0 / t - k) + max(Va, z0 / s + k') >= 0 (Vb, Va
+  // the sides' vertices' highest slopes; atan(a) + atan(b) >= 0 iff a + b >=
+  // 0). That sum is least at an end, where a max changes hands, or where
+  // y0 / t + z0 / s is (y0, z0 > 0: at t / s = sqrt(y0 / z0)); the same for
+  // the lowest points, with min and the greatest sum. Each end is taken a
+  // hair inside, and the placements at the vertices themselves too.
+  std::vector<double> least_safe_placements(double width) const {
+    std::vector<double> ends{0.0, width};
+    for (double x : xs_) {
+      if (-x > 0.0 && -x < width) ends.push_back(-x);
+      if (width - x > 0.0 && width - x < width) ends.push_back(width - x);
+    }
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    std::vector<double> ts;
+    const auto add = [&](double t, double a, double b) {
+      if (t > a && t < b) ts.push_back(t);
+    };
+    for (std::size_t i = 0; i + 1 < ends.size(); ++i) {
+      const double a = ends[i], b = ends[i + 1];
+      if (i > 0) ts.push_back(a);
+      const double hair = 1e-9 * (b - a);
+      add(a + hair, a, b);
+      add(b - hair, a, b);
+      const double middle = 0.5 * (a + b);
+      const Slab behind = slab_at(-middle), ahead = slab_at(width - middle);
+      if (!behind.inside || !ahead.inside) continue;
+      // (Slopes: behind, run t and height y0 - k t; ahead, run s and height z0 + k' s.)
+      for (const bool top : {true, false}) {
+        const double y0 = top ? behind.top_y0 : behind.bottom_y0, k = top ? behind.top_k : behind.bottom_k;
+        const double z0 = top ? ahead.top_y0 : ahead.bottom_y0, k2 = top ? ahead.top_k : ahead.bottom_k;
+        const double vb = top ? behind.vertex_high : behind.vertex_low;
+        const double va = top ? ahead.vertex_high : ahead.vertex_low;
+        // Where a cut point's slope meets the side's vertices' extreme.
+        if (std::isfinite(vb) && vb + k != 0.0) add(y0 / (vb + k), a, b);
+        if (std::isfinite(va) && va - k2 != 0.0) add(width - z0 / (va - k2), a, b);
+        // Where y0 / t + z0 / s is least (top) or greatest (bottom) inside.
+        if ((top && y0 > 0.0 && z0 > 0.0) || (!top && y0 < 0.0 && z0 < 0.0)) {
+          const double ry = std::sqrt(std::fabs(y0)), rz = std::sqrt(std::fabs(z0));
+          add(width * ry / (ry + rz), a, b);
+        }
+      }
+    }
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    return ts;
+  }
+
   // P n {x <= -t}, t >= 0.
   Side behind(double t) const {
     Side side;
@@ -379,6 +434,39 @@ class Profile {
       add_slab(j);
     }
     return top >= bottom;
+  }
+
+  // The open slab that holds the line at abscissa x (not a vertex's): its
+  // top and bottom edges' lines y = y0 + k x, and the highest and lowest
+  // slopes seen from C of the vertices behind it (x < 0) or ahead of it
+  // (x > 0), the side that line cuts off.
+  struct Slab {
+    bool inside = false;  // the line meets P
+    double top_y0 = 0, top_k = 0, bottom_y0 = 0, bottom_k = 0;
+    double vertex_high = -infinity, vertex_low = infinity;
+  };
+  Slab slab_at(double x) const {
+    Slab slab;
+    if (!(x > xs_.front() && x < xs_.back())) return slab;
+    const std::size_t j = std::size_t(std::upper_bound(xs_.begin(), xs_.end(), x) - xs_.begin()) - 1;
+    if (top_[j] < 0 || bottom_[j] < 0) return slab;
+    const double x1 = xs_[j], x2 = xs_[j + 1];
+    const auto line = [&](int e, double& y0, double& k) {
+      const double h1 = height(e, x1), h2 = height(e, x2);
+      k = (h2 - h1) / (x2 - x1);
+      y0 = h1 - k * x1;
+    };
+    line(top_[j], slab.top_y0, slab.top_k);
+    line(bottom_[j], slab.bottom_y0, slab.bottom_k);
+    slab.inside = true;
+    if (x < 0.0) {
+      slab.vertex_high = behind_high_[j];
+      slab.vertex_low = behind_low_[j];
+    } else {
+      slab.vertex_high = ahead_high_[j + 1];
+      slab.vertex_low = ahead_low_[j + 1];
+    }
+    return slab;
   }
 
   double tolerance_;
@@ -1027,7 +1115,13 @@ bool Sweep_model::passes_trap(double alpha_radians, double phi_radians, double w
     if (!all_safe(screen)) return false;
     std::vector<double> offsets;
     for (int k = 0; k <= placements; ++k) offsets.push_back(offset(k));
-    return all_safe(offsets);
+    if (!all_safe(offsets)) return false;
+    // Safe at every step: the placements between them where the test is
+    // least safe, which an unsafe stretch shorter than a step holds.
+    const Profile profile(vertices_, m, tolerance);
+    for (double t : profile.least_safe_placements(width))
+      if (!hull_contains_c(profile.behind(t), profile.ahead(width - t))) return false;
+    return true;
   }
 
   std::vector<Pair> samples, corners;

@@ -123,7 +123,8 @@
 //     the radial function per searched piece, few or none), plus
 //     O(log n) per bisection step in pairs of samples whose corner is active
 //     (a scan of the D + n corners at each placement that needs one).
-//   passes_trap, physical: O(n log N + N).
+//   passes_trap, physical: O(n log N + N), and where every evenly spaced
+//     placement is safe, O(n log n) more for the placements between them.
 //   passes_trap, either rule, first compares the width with the part's extents ahead of and behind C along
 //     m, O(n): wider than one, the part falls at the first or the last placement (C on the near cut line
 //     with no point beyond the far one, or the reverse), and the answer is false. (Physical rule: the
@@ -199,10 +200,19 @@
 // - physical: the hull test of the physical rule above with the cut lines
 //   <p, m> = 0 and <p, m> = width (C-relative: x = -<C, m> and x = width -
 //   <C, m> along m), from the profile along m.
-// physical: placements between the evenly spaced steps are not tested: a
-// failure confined to less than width / placements of travel (perpendicular
-// to the cut) is missed, so near the threshold (within about width /
-// placements) the answer can be true although the exact one is false.
+// physical: where the evenly spaced placements are all safe, the test is
+//   also made where it is least safe between them. Between two placements
+//   at which a cut line meets a vertex, each line crosses one slab of the
+//   profile, and C is in the hull iff the sides' highest slopes seen from C
+//   sum to at least 0 and their lowest to at most 0 (each the larger of
+//   the side's vertices' and the cut point's, which is y0 / t + k along
+//   the slab's top edge): that sum is least at an end (tested a hair
+//   inside, and at the vertex placements themselves), where the larger
+//   changes hands, or at the one least of the two cut points' slopes
+//   together. So a failure confined to a stretch of travel shorter than a
+//   step is found too: a review's thin V was unsafe over about 1e-7 of
+//   travel at a width 5.5e-4 above the threshold, and 400 and 400 * 24,000
+//   evenly spaced placements alike passed it.
 
 #include <array>
 #include <cstddef>

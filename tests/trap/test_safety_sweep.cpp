@@ -817,6 +817,32 @@ TEST_CASE("regression: passes_trap finds unsafe placements where L + R crosses t
   CHECK_FALSE(sweep_passes_trap(thin, 0.097, 2.04, 0.78101030, support));
 }
 
+TEST_CASE("regression: passes_trap under the physical rule finds unsafe placements shorter than a step",
+          "[trap_check][regression]") {
+  // A thin V (a review's generator). At width 1.41213935 the placement 1.04017297 is unsafe: an independent
+  // 50-digit evaluation gives C outside the hull by 1.4e-7 rad there, in a stretch of about 1e-7 of travel that
+  // ends where a vertex crosses the far cut line. Evenly spaced placements missed it, 400 of them and 400 *
+  // 24,000 alike, and passed widths up to 5.5e-4 above the threshold, which lies in [1.4121392, 1.41213927]
+  // (the same evaluation: safe near there by at least 1e-7 rad at the first, unsafe at the second).
+  const Points v = {{0, -0.0026553435614342755},
+                    {7.0333357333851181, -0.0026553435614342755},
+                    {7.0333357333851181, 0},
+                    {0.0026553435614342755, 0},
+                    {0.21877148205983038, 4.8238183729754658},
+                    {0.21346345584606369, 4.823937218148969},
+                    {-0.0053080262137667165, -0.0025364983879311632}};
+  const Outline part = make_outline(v, area_centroid(v));
+  const double alpha = 5.2107830654363889, phi = 0.92709864642129425;
+  for (const double width : {1.4129153740278022, 1.41213935, 1.41213927}) {
+    INFO("width " << width);
+    CHECK_FALSE(sweep_passes_trap(part, alpha, phi, width, physical));
+  }
+  for (const double width : {1.4121392, 1.41}) {
+    INFO("width " << width);
+    CHECK(sweep_passes_trap(part, alpha, phi, width, physical));
+  }
+}
+
 TEST_CASE("invalid input is rejected", "[trap_check]") {
   const Outline square = make_outline({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, {0, 0});
   CHECK_THROWS_AS(sweep_safe_width(Outline{{{0, 0}, {1, 0}}}, 0.0, support), std::invalid_argument);

@@ -563,7 +563,8 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
     const double constant_before = constant;
     bool saturated = false;
     std::size_t j = i;
-    for (; j < events.size() && events[j].x == upper; ++j) {
+    // (The first always: a reach that came out NaN must not stall the sweep.)
+    for (; j < events.size() && (j == i || events[j].x == upper); ++j) {
       const Event& e = events[j];
       if (e.kind == Event_kind::corner) {
         if (corners[e.index].ahead > constant) constant = corners[e.index].ahead, constant_cone = corners[e.index].cone;

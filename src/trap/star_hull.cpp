@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -46,6 +47,14 @@ class Coordinates {
 // in units of |d| (exact; the ray is known to cross the edge).
 exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge, const exact::Vector& d) {
   return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
+}
+
+// A number in doubles to within a few units in its last place: the middle of
+// its interval where that is that narrow, else its exact value.
+double to_close_double(const exact::FT& x) {
+  const auto [low, high] = CGAL::to_interval(x);
+  const double middle = 0.5 * (low + high);
+  return high - low <= 1e-15 * std::fabs(middle) ? middle : CGAL::to_double(x.exact());
 }
 
 }  // namespace
@@ -150,7 +159,8 @@ Star_hull build_star_hull(const Part& part) {
   // Numeric pieces, merged where the same edge continues.
   const auto approximate = [&](const exact::Vector& v) { return Plane_vector{coordinates(v.x()), coordinates(v.y())}; };
   // The distance from C along event k's direction to the piece's edge: a
-  // vertex's own where the edge ends on that ray.
+  // vertex's own where the edge ends on that ray; else (the ray passes
+  // another edge's vertex there, and the star hull steps) the crossing.
   const auto at_event = [&](const Radial_piece& piece, std::size_t k) {
     if (piece.edge == none) return 0.0;
     for (const std::size_t i : {piece.edge, (piece.edge + 1) % n})
@@ -178,19 +188,16 @@ Star_hull build_star_hull(const Part& part) {
     if (piece.edge != none) {
       const std::size_t i = piece.edge;
       const exact::Vector edge = from_c[(i + 1) % n] - from_c[i];
-      piece.edge_start = approximate(from_c[i]);
-      piece.edge_vector = approximate(edge);
-      const double ex = piece.edge_vector.x, ey = piece.edge_vector.y;
-      const double length = std::hypot(ex, ey);
-      double nx = ey / length, ny = -ex / length;
-      double distance = nx * piece.edge_start.x + ny * piece.edge_start.y;
-      if (distance < 0) {
-        nx = -nx;
-        ny = -ny;
-        distance = -distance;
-      }
-      piece.normal = {nx, ny};
-      piece.distance = distance;
+      const Plane_vector a = approximate(from_c[i]), e = approximate(edge);
+      const double length = std::hypot(e.x, e.y);
+      // det(a, e) / |e| is the distance from C to the edge's line, signed by
+      // the side C lies on. (Where rounding could turn that sign, C lies on
+      // the line to rounding: then exactly, or the normal would point in.)
+      double area = a.x * e.y - a.y * e.x;
+      if (std::fabs(area) <= 8 * std::numeric_limits<double>::epsilon() * (std::fabs(a.x * e.y) + std::fabs(a.y * e.x)))
+        area = to_close_double(CGAL::determinant(from_c[i], edge));
+      piece.normal = area > 0 ? Plane_vector{e.y / length, -e.x / length} : Plane_vector{-e.y / length, e.x / length};
+      piece.distance = std::fabs(area) / length;
     }
     piece.at_begin = at_event(piece, k);
     hull.pieces.push_back(piece);
@@ -211,9 +218,8 @@ Star_hull build_star_hull(const Part& part) {
 
 double radial_distance(const Radial_piece& piece, const Plane_vector& direction) {
   if (piece.edge == no_edge) return 0;
-  const auto cross = [](const Plane_vector& a, const Plane_vector& b) { return a.x * b.y - a.y * b.x; };
-  return cross(piece.edge_start, piece.edge_vector) / cross(direction, piece.edge_vector) *
-         std::hypot(direction.x, direction.y);
+  return piece.distance * std::hypot(direction.x, direction.y) /
+         (direction.x * piece.normal.x + direction.y * piece.normal.y);
 }
 
 }  // namespace partfeed::trap_detail

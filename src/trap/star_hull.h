@@ -35,7 +35,6 @@ struct Radial_piece {
   // badly conditioned, and came out 1e-8 of the size too long at 10^7:1.
   Plane_vector begin_direction;    // from C along begin: the vertex there (doubles)
   double at_begin = 0, at_end = 0;  // the distance from C along begin and end (where a vertex lies there, its own)
-  Plane_vector edge_start, edge_vector;  // the edge's line: from C to its first vertex, and along it (doubles)
 };
 
 struct Star_hull {
@@ -47,9 +46,10 @@ struct Star_hull {
 Star_hull build_star_hull(const Part& part);
 
 // Distance from C to the star hull's boundary on `piece` along `direction`
-// (any length), from the edge's line: det(start, edge) / det(direction,
-// edge) lengths of it. (Not from an angle: rounding turns a vector by no
-// more than a few units in the last place of its own coordinates.)
+// (any length): distance / (u . normal), u the unit vector along it. (Not
+// from an angle: rounding turns a vector by no more than a few units in the
+// last place of its own coordinates.) Not finite, or negative, where the
+// direction misses the edge's line.
 double radial_distance(const Radial_piece& piece, const Plane_vector& direction);
 
 }  // namespace partfeed::trap_detail

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "trap/angular_intervals.h"
 
@@ -11,6 +12,61 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846264338327950;
 constexpr double two_pi = 2 * pi;
+
+// The distance from C along a break's direction (at `angle`) to `piece`'s
+// edge. Where the piece was picked by a rounded angle for a cone narrower
+// than rounding, the direction can miss its edge (C on the edge's line to
+// rounding gives 0 / 0): a crossing that is not finite, or nearer C than
+// the edge's line or farther than both the piece's ends, is replaced by the
+// piece's own end nearest in angle.
+double end_distance(const Radial_piece& piece, const Plane_vector& direction, double angle) {
+  const double crossing = radial_distance(piece, direction);
+  constexpr double room = 1e-9;
+  if (std::isfinite(crossing) && crossing >= piece.distance * (1 - room) &&
+      crossing <= std::max(piece.at_begin, piece.at_end) * (1 + room))
+    return crossing;
+  const double from_begin = std::fabs(std::remainder(angle - piece.begin, two_pi));
+  const double from_end = std::fabs(std::remainder(angle - piece.end, two_pi));
+  return from_begin <= from_end ? piece.at_begin : piece.at_end;
+}
+
+Support_cone::Side side_of(const Radial_piece& piece) { return {piece.edge, piece.distance}; }
+
+// At a break where both ends step (a piece begins there and another half a
+// turn away), the chord there, with the farther limit each way, where
+// neither the cone that ends there nor the one that begins there holds it.
+std::optional<Support_cone> chord_between(const Support_cone& before, const Support_cone& after) {
+  const bool ahead_after = after.ahead_at_begin > before.ahead_at_end;
+  const bool behind_after = after.behind_at_begin > before.behind_at_end;
+  if (ahead_after == behind_after || after.ahead_at_begin == before.ahead_at_end ||
+      after.behind_at_begin == before.behind_at_end)
+    return std::nullopt;
+  Support_cone chord = after;
+  chord.end = after.begin;
+  chord.end_direction = after.begin_direction;
+  if (!ahead_after) {
+    chord.ahead = before.ahead;
+    chord.ahead_normal = before.ahead_normal;
+  }
+  if (!behind_after) {
+    chord.behind = before.behind;
+    chord.behind_normal = before.behind_normal;
+  }
+  chord.ahead_at_begin = chord.ahead_at_end = std::max(after.ahead_at_begin, before.ahead_at_end);
+  chord.behind_at_begin = chord.behind_at_end = std::max(after.behind_at_begin, before.behind_at_end);
+  chord.farthest = std::max(chord.ahead_at_begin, chord.behind_at_begin);
+  return chord;
+}
+
+// The angle of `direction`, among the pieces' begins (which run one turn
+// from `origin`): taken as the begins' are, so that a vertex exactly
+// opposite another gets the same angle, and the two breaks are one.
+double angle_among_begins(const Plane_vector& direction, double origin) {
+  double angle = std::atan2(direction.y, direction.x);
+  if (angle < 0) angle += two_pi;
+  if (angle - two_pi >= origin) return angle - two_pi;
+  return angle < origin ? angle + two_pi : angle;
+}
 
 }  // namespace
 
@@ -28,10 +84,9 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   breaks.reserve(2 * pieces.size() + 1);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const Radial_piece& p = pieces[k];
+    const Plane_vector opposite{-p.begin_direction.x, -p.begin_direction.y};
     breaks.push_back({p.begin, p.begin_direction, k, no_edge});
-    double opposite = std::fmod(p.begin + pi - origin, two_pi);
-    if (opposite < 0) opposite += two_pi;
-    breaks.push_back({origin + opposite, {-p.begin_direction.x, -p.begin_direction.y}, no_edge, k});
+    breaks.push_back({angle_among_begins(opposite, origin), opposite, no_edge, k});
   }
   std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
   // (One break per angle, with what begins there either way.)
@@ -54,36 +109,47 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   const std::size_t count = pieces.size();
   std::vector<Support_cone> cones;
   cones.reserve(merged.size());
+  const auto opposite = [](const Plane_vector& u) { return Plane_vector{-u.x, -u.y}; };
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const Break& first = merged[k];
     const Break& last = merged[k + 1];
     if (!(last.angle > first.angle)) continue;
     const double middle = 0.5 * (first.angle + last.angle);
-    const std::size_t ahead = interval_at(pieces, middle), behind = interval_at(pieces, middle + pi);
+    const std::size_t ahead_index = interval_at(pieces, middle), behind_index = interval_at(pieces, middle + pi);
+    const Radial_piece& ahead = pieces[ahead_index];
+    const Radial_piece& behind = pieces[behind_index];
     Support_cone cone;
     cone.begin = first.angle;
     cone.end = last.angle;
-    cone.ahead = pieces[ahead];
-    cone.behind = pieces[behind];
+    cone.ahead = side_of(ahead);
+    cone.behind = side_of(behind);
     cone.begin_direction = {std::cos(cone.begin), std::sin(cone.begin)};
     cone.end_direction = {std::cos(cone.end), std::sin(cone.end)};
-    cone.ahead_normal = {cone.ahead.normal.x, cone.ahead.normal.y};
-    cone.behind_normal = {cone.behind.normal.x, cone.behind.normal.y};
+    cone.ahead_normal = {ahead.normal.x, ahead.normal.y};
+    cone.behind_normal = {behind.normal.x, behind.normal.y};
     // Where a piece ends at the cone's end, its own distance there (a
     // vertex's, where one lies there); else the distance along the break.
-    const auto opposite = [](const Plane_vector& u) { return Plane_vector{-u.x, -u.y}; };
     cone.ahead_at_begin =
-        first.begins == ahead ? cone.ahead.at_begin : radial_distance(cone.ahead, first.direction);
+        first.begins == ahead_index ? ahead.at_begin : end_distance(ahead, first.direction, cone.begin);
     cone.ahead_at_end =
-        last.begins == (ahead + 1) % count ? cone.ahead.at_end : radial_distance(cone.ahead, last.direction);
-    cone.behind_at_begin = first.opposite_begins == behind ? cone.behind.at_begin
-                                                           : radial_distance(cone.behind, opposite(first.direction));
-    cone.behind_at_end = last.opposite_begins == (behind + 1) % count
-                             ? cone.behind.at_end
-                             : radial_distance(cone.behind, opposite(last.direction));
+        last.begins == (ahead_index + 1) % count ? ahead.at_end : end_distance(ahead, last.direction, cone.end);
+    cone.behind_at_begin = first.opposite_begins == behind_index
+                               ? behind.at_begin
+                               : end_distance(behind, opposite(first.direction), cone.begin + pi);
+    cone.behind_at_end = last.opposite_begins == (behind_index + 1) % count
+                             ? behind.at_end
+                             : end_distance(behind, opposite(last.direction), cone.end + pi);
     cone.farthest = std::max({cone.ahead_at_begin, cone.ahead_at_end, cone.behind_at_begin, cone.behind_at_end});
+    if (first.begins != no_edge && first.opposite_begins != no_edge && !cones.empty() &&
+        cones.back().end == cone.begin)
+      if (const auto chord = chord_between(cones.back(), cone)) cones.push_back(*chord);
     cones.push_back(cone);
   }
+  // (And where the turn closes.)
+  const Break& closing = merged.front();
+  if (closing.begins != no_edge && closing.opposite_begins != no_edge && cones.size() > 1 &&
+      cones.back().end == cones.front().begin + two_pi)
+    if (auto chord = chord_between(cones.back(), cones.front())) cones.insert(cones.begin(), *chord);
   return cones;
 }
 

@@ -12,12 +12,22 @@ namespace partfeed::trap_detail {
 
 // On the open interval (begin, end) of chord directions beta (radians, part
 // frame), the support segment's end point in direction beta lies on `ahead`
-// and its end point in direction beta + pi on `behind`.
+// and its end point in direction beta + pi on `behind`. Or, where begin ==
+// end, the one chord at a direction where both ends jump (two vertices
+// exactly opposite seen from C, each where the star hull steps out or in):
+// the support segment there reaches the farther limit both ways, which the
+// cones either side, each with one of them, do not hold.
 struct Support_cone {
+  // One end's edge (from Part::vertices()[edge] to the next vertex, or
+  // no_edge) and the distance from C to its line.
+  struct Side {
+    std::size_t edge = no_edge;
+    double distance = 0;
+  };
   double begin = 0;
   double end = 0;
-  Radial_piece ahead;
-  Radial_piece behind;
+  Side ahead;
+  Side behind;
 
   // Precomputed for evaluation without trigonometry: an orientation only
   // rotates these unit vectors.
@@ -34,7 +44,8 @@ struct Support_cone {
 };
 
 // Cones covering one full turn of beta, counter-clockwise from the first
-// piece's begin. Each chord appears twice (beta and beta + pi, with ahead and
+// piece's begin, in order of begin (a one-chord cone before the cone that
+// begins where it lies). Each chord appears twice (beta and beta + pi, with ahead and
 // behind swapped), so that for any orientation the chords whose `ahead` end
 // points along +x are the cones meeting a half-turn window.
 std::vector<Support_cone> support_cones(const Star_hull& hull);

@@ -254,6 +254,41 @@ TEST_CASE("parts seen almost edge-on along the track keep every chord that sets 
   }
 }
 
+TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within the sweep's bounds",
+          "[trap][property]") {
+  // A review of the cones' end chords taken from vertices. C on an edge's line to rounding (within 4e-18
+  // and 7e-18 of the size: a triangle, a comb, C given), where a cone narrower than rounding picked a piece
+  // whose line its break's direction does not cross: 0 / 0 made a cone end NaN and the evaluation never
+  // returned, or a fake chord made F_safe 0.16 of the size too wide. A needle, C given near an edge, 0.94
+  // of the size too wide. A centrally symmetric needle (10^9 : 1), whose opposite breaks one ulp apart
+  // fell back to the badly conditioned crossing: up to 1.6e-7 too wide. And a gear whose radial edges lie
+  // exactly opposite: at their line both ends step, and the chord with both farther limits belongs to no
+  // cone: 0.32 of the size too narrow. (Where C lies on an edge's line to rounding, so does it in the
+  // sweep's outline in doubles: there the bounds hold to 1e-9 of the size.)
+  struct Case {
+    const char* file;
+    double slack;  // of the size
+  };
+  for (const Case& c : {Case{"triangle_c_on_edge_line.json", 1e-9}, Case{"comb_c_on_hull_edge_line.json", 1e-9},
+                        Case{"needle_c_near_edge.json", 1e-12}, Case{"needle_centrally_symmetric.json", 1e-12},
+                        Case{"gear_opposite_radial_edges.json", 1e-12}}) {
+    const Part part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + c.file);
+    const Safe_function safe(part);
+    const trap_check::Outline sweep = sweep_outline(part);
+    const double slack = c.slack * part.diameter();
+    for (int k = 0; k < 720; ++k) {
+      const double alpha = 0.25 * k + 0.1;
+      const double width = safe(alpha);
+      const trap_check::Width_bounds bounds =
+          trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
+      INFO(c.file << " at alpha " << std::setprecision(17) << alpha << ": F_safe " << width << ", sweep ["
+                  << bounds.lower << ", " << bounds.upper << "]");
+      CHECK(width >= bounds.lower - slack);
+      CHECK(width <= bounds.upper + slack);
+    }
+  }
+}
+
 TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap][property]") {
   // Safe_function finds the front or rear hull vertex by binary search on
   // the hull's edge directions; a pass over every vertex (largest x along

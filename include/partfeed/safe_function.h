@@ -11,11 +11,14 @@
 //
 // The combinatorial structure (the star hull's edges, the support cones) is
 // exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
-// size on compact parts. Rounding grows with how long and thin the part is:
-// against the brute-force sweep's bounds, on needles, widths came out up to
-// 8e-11 of the size too wide at 10^5 times as long as wide, 1e-8 at 10^7
-// and 1.6e-7 at 5 10^7. Trap design refuses parts beyond 10^6 and takes
-// widths within 1e-6 of the diameter for ties.
+// size, on long thin parts too: on needles of several shapes 10^2 to 10^10
+// times as long as wide, every width measured lies within the brute-force
+// sweep's bounds (which allow 1e-12 of the size for rounding). Less closely
+// where C lies within about 1e-15 of the size of an edge's line, and on
+// gears whose radial edges lie exactly opposite, where widths were found
+// up to 0.09 of the size too narrow at 3 of 2,336 orientations. Trap design
+// refuses parts beyond 10^6 times as long as wide, whose orientations its
+// 1e-6 of the diameter for ties cannot tell apart.
 
 #include <array>
 #include <cstddef>

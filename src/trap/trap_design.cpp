@@ -376,7 +376,8 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
 
 // The shifts s = 90 - phi that the options allow: [low, high], and the
 // closed range [lowest, highest] the searches may use (phi = 0 and 180 are
-// not cuts, so with open ends they stop just short).
+// not cuts, so with open ends they stop 1e-6 degrees short, which the
+// reports' six decimals show).
 struct Allowed_shifts {
   double low = 0, high = 0, lowest = 0, highest = 0;
   bool gap_only = false;
@@ -386,8 +387,8 @@ struct Allowed_shifts {
     low = options.min_trap_angle_degrees - 90;
     high = 90 - options.min_trap_angle_degrees;
     const bool open_ends = options.min_trap_angle_degrees == 0;
-    lowest = open_ends ? -90 + 1e-9 : low;
-    highest = open_ends ? 90 - 1e-9 : high;
+    lowest = open_ends ? -90 + 1e-6 : low;
+    highest = open_ends ? 90 - 1e-6 : high;
   }
 };
 
@@ -464,12 +465,21 @@ Shift_scan scan_shifts(const Shift_search& search, const Allowed_shifts& allowed
     const double la = lead_of(grid[i]), lb = lead_of(grid[i + 1]);
     examine(grid[i], grid[i + 1], la, lb, 0);
   }
-  if (found.empty()) lead_of(grid.front());
+  if (!(best_found > least_lead)) {
+    // None feeds: the report gives the least shortfall, so the shifts whose
+    // tabled leads are highest are evaluated too (and polished below).
+    std::vector<std::size_t> by_table(grid.size());
+    std::iota(by_table.begin(), by_table.end(), std::size_t{0});
+    std::stable_sort(by_table.begin(), by_table.end(),
+                     [&](std::size_t x, std::size_t y) { return interpolated[x] > interpolated[y]; });
+    for (std::size_t k = 0; k < std::min<std::size_t>(by_table.size(), refinement_candidates); ++k)
+      lead_of(grid[by_table[k]]);
+  }
   // Polish the best few within the step around them.
   std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
   const std::size_t polished = std::min<std::size_t>(found.size(), refinement_candidates);
   for (std::size_t k = 0; k < polished; ++k) {
-    if (found[k].second <= least_lead - slack) break;
+    if (best_found > least_lead && found[k].second <= least_lead - slack) break;
     const double refined = std::clamp(
         search.refine(std::max(allowed.low, found[k].first - step), std::min(allowed.high, found[k].first + step)),
         allowed.lowest, allowed.highest);
@@ -532,45 +542,70 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     return design;
   }
 
-  std::optional<Trap_design> first_verified;
-  for (auto [shift, v] : ranked) {
-    if (!(v.lead() > least_lead)) break;
+  // The design at `shift`, with the widths there and the shifts over which
+  // that width still feeds, checked by the brute-force sweep.
+  const auto design_at = [&](double shift, const Shift_values& at) {
     Trap_design attempt = design;
     Guillotine_trap& trap = attempt.trap;
+    trap.width = 0.5 * (at.preferred + at.strongest_other);
+    trap.width_min = at.strongest_other;
+    trap.width_max = at.preferred;
     double shift_low = shift, shift_high = shift;
-    auto set_width = [&](const Shift_values& at) {
-      trap.width = 0.5 * (at.preferred + at.strongest_other);
-      trap.width_min = at.strongest_other;
-      trap.width_max = at.preferred;
-    };
-    set_width(v);
     if (!options.gap_only) {
       shift_low = search.feeding_end(shift, trap.width, allowed.lowest);
       shift_high = search.feeding_end(shift, trap.width, allowed.highest);
-      // The shift of largest lead may sit near an end of its feeding range
-      // (or on the allowed limit): set phi at the middle of that range so
-      // that both tolerances are useful, and the width at the middle of its
-      // range there.
-      const double middle = 0.5 * (shift_low + shift_high);
-      const Shift_values at_middle = search.direct(middle);
-      if (at_middle.lead() > least_lead) {
-        shift = middle;
-        set_width(at_middle);
-        shift_low = search.feeding_end(shift, trap.width, allowed.lowest);
-        shift_high = search.feeding_end(shift, trap.width, allowed.highest);
-      }
     }
     trap.phi_degrees = 90 - shift;
     trap.phi_min_degrees = 90 - shift_high;
     trap.phi_max_degrees = 90 - shift_low;
     evaluate_design(part, push, safe, shift, attempt);
-    if (!attempt.verified) continue;
-    attempt.status = Trap_status::designed;
+    if (attempt.verified) attempt.status = Trap_status::designed;
+    return attempt;
+  };
+  const auto clean = [](const Trap_design& d) { return d.verified && d.physical_disagreements.empty(); };
+  std::optional<Trap_design> first_verified;
+  for (const auto& [best_shift, v] : ranked) {
+    if (!(v.lead() > least_lead)) break;
+    // The shift of largest lead may sit near an end of its feeding range
+    // (or on the allowed limit): phi goes to the middle of that range so
+    // that both tolerances are useful, and the width to the middle of its
+    // range there.
+    Trap_design attempt = design_at(best_shift, v);
+    double middle = best_shift;
+    if (!options.gap_only) {
+      middle = 90 - 0.5 * (attempt.trap.phi_min_degrees + attempt.trap.phi_max_degrees);
+      const Shift_values at_middle = search.direct(middle);
+      if (at_middle.lead() > least_lead) attempt = design_at(middle, at_middle);
+      else middle = best_shift;
+    }
+    if (clean(attempt)) return attempt;
+    if (attempt.verified && !first_verified) first_verified = attempt;
     // A trap that the physical rule says carries a rejected orientation
-    // across does not work in practice: keep looking among the candidates
-    // for one that it does not, else return the best with its report.
-    if (attempt.physical_disagreements.empty()) return attempt;
-    if (!first_verified) first_verified = std::move(attempt);
+    // across does not work in practice. Where the middle does but the shift
+    // of largest lead does not, the shift nearest the middle that does not
+    // (by bisection), its range clipped there, at the middle of what is left.
+    if (middle == best_shift) continue;
+    Trap_design at_best = design_at(best_shift, v);
+    if (!clean(at_best)) continue;
+    double kept = best_shift, dropped = middle;
+    for (int step = 0; step < 10; ++step) {
+      const double between = 0.5 * (kept + dropped);
+      if (clean(design_at(between, search.direct(between))))
+        kept = between;
+      else
+        dropped = between;
+    }
+    const double far_end = middle > best_shift ? 90 - at_best.trap.phi_max_degrees : 90 - at_best.trap.phi_min_degrees;
+    const double centre = 0.5 * (far_end + kept);
+    const Shift_values at_centre = search.direct(centre);
+    Trap_design clipped = at_centre.lead() > least_lead ? design_at(centre, at_centre) : at_best;
+    if (!clean(clipped)) clipped = at_best;
+    Guillotine_trap& trap = clipped.trap;
+    if (middle > best_shift)
+      trap.phi_min_degrees = std::max(trap.phi_min_degrees, 90 - kept);
+    else
+      trap.phi_max_degrees = std::min(trap.phi_max_degrees, 90 - kept);
+    return clipped;
   }
   if (first_verified) return *first_verified;
   throw std::logic_error("guillotine trap: the brute-force check rejected every candidate design for " +
@@ -624,7 +659,8 @@ Trap_design design_guillotine_trap(const Part& part, const Push_function& push, 
     if (k == 0) first = std::move(d);
   }
   if (first.reason != No_trap_reason::single_orientation)
-    first.message = "no stable orientation can be fed; the most probable, " + first.message;
+    first.message = "no stable orientation can be fed; for the most probable, " + orientation_name(first.preferred) +
+                    ": " + first.message;
   return with_widths_at_best_phi(std::move(first), safe);
 }
 

@@ -177,14 +177,34 @@ TEST_CASE("a fork whose tines and handle rest on opposite sides of the cut gets 
   // parallel pairs and no trap exists. With a pointed handle, orientation 1
   // (resting on the tines' ends) can be fed; lying on its side (2 and 3) the
   // part is rejected by the seed's rule, but its tines and handle rest on the
-  // two sides of the cut and hold the center of mass up (a tripod).
+  // two sides of the cut and hold the center of mass up (a tripod), at cuts
+  // steeper than about 22.3 degrees. The middle of the default range that
+  // feeds (10 to 42 degrees) is such, and its trap does not work in
+  // practice: the designer moves toward the cut of largest lead, at the
+  // range's end, until the physical rule agrees, and clips the range there
+  // (a black-box review; it had returned the middle, with the warning).
+  // From 30 degrees up none agrees: the design carries the report.
   const Example fork("fork_pointed.json");
   const Trap_design d = fork.design();
   REQUIRE(d.status == Trap_status::designed);
   CHECK(d.preferred == 1);
   CHECK(d.verified);
-  CHECK(d.physical_disagreements == std::vector<int>{2, 3});
-  for (const auto& o : d.orientations) CHECK(o.physically_carried == true);
+  CHECK(d.physical_disagreements.empty());
+  CHECK(d.trap.phi_max_degrees < 22.5);
+  for (double phi = d.trap.phi_min_degrees; phi <= d.trap.phi_max_degrees; phi += 0.25) {
+    INFO("phi " << phi);
+    const Trap_check check = check_guillotine_trap(fork.part, fork.push, phi, d.trap.width);
+    CHECK(check.feeds(1));
+    for (const auto& o : check.orientations)
+      if (o.index != 1) CHECK_FALSE(o.physically_carried);
+  }
+  Trap_options steep;
+  steep.min_trap_angle_degrees = 30;
+  const Trap_design carried = fork.design(steep);
+  REQUIRE(carried.status == Trap_status::designed);
+  CHECK(carried.verified);
+  CHECK(carried.physical_disagreements == std::vector<int>{2, 3});
+  for (const auto& o : carried.orientations) CHECK(o.physically_carried == true);
 
   const Example plain_fork("fork.json");
   for (const auto& s : plain_fork.push.stable_orientations()) {

@@ -110,17 +110,29 @@ int main(int argc, char** argv) {
         throw Invalid_option("--orientation " + std::to_string(options.orientation) + ": the stable orientations of " +
                              job.part.name() + " are numbered 1 to " + std::to_string(job.push->size()));
     });
+    // (A part beyond the design's or the drawing's limits is named, since
+    // there may be several.)
     run_in_parallel(jobs.size(), [&](std::size_t i) {
       Job& job = jobs[i];
-      job.safe.emplace(job.part);
-      job.design = design_guillotine_trap(job.part, *job.push, *job.safe, options);
+      try {
+        job.safe.emplace(job.part);
+        job.design = design_guillotine_trap(job.part, *job.push, *job.safe, options);
+      } catch (const Limit_exceeded& e) {
+        throw Limit_exceeded(files[i] + ": " + e.what());
+      }
     });
 
     // Written before the result is printed, so that a failed write leaves
     // neither a file nor a result that seems to go with one. No trap: no file.
     if (!svg_file.empty() && jobs.front().design.status == Trap_status::designed) {
       const Job& job = jobs.front();
-      write_file_atomically(svg_file, trap_design_svg(job.part, *job.safe, job.design));
+      std::string drawing;
+      try {
+        drawing = trap_design_svg(job.part, *job.safe, job.design);
+      } catch (const Limit_exceeded& e) {
+        throw Limit_exceeded(files.front() + ": " + e.what());
+      }
+      write_file_atomically(svg_file, drawing);
     }
 
     int status = design_found;

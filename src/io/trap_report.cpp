@@ -22,7 +22,16 @@ namespace {
 int length_digits(const Part& part, int significant) {
   const double d = part.diameter();
   const int magnitude = d > 0 && std::isfinite(d) ? static_cast<int>(std::floor(std::log10(d))) : 0;
-  return std::clamp(significant - 1 - magnitude, 0, 12);
+  // (No upper clamp: parts reach down to 1e-140, and a fixed number of
+  // places would print their widths as 0.)
+  return std::max(significant - 1 - magnitude, 0);
+}
+
+// Decimal places that show a tolerance to about two significant digits, and
+// no fewer than `at_least` (a width of 8682.5 +- 0.49 is not 8683 +- 0).
+int tolerance_digits(double tolerance, int at_least) {
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) return at_least;
+  return std::max(at_least, 1 - static_cast<int>(std::floor(std::log10(tolerance))));
 }
 
 bool disagrees(const Trap_design& design, int index) {
@@ -86,8 +95,8 @@ std::string trap_design_json(const Part& part, const Push_function& push, const 
     const Trap_orientation& o = design.orientations[j];
     nlohmann::json entry = {
         {"index", o.index},
-        {"contact_normal_deg", rounded(o.contact_normal_degrees, 6)},
-        {"alpha_deg", rounded(o.alpha_degrees, 6)},
+        {"contact_normal_deg", rounded_turn(o.contact_normal_degrees, 6)},
+        {"alpha_deg", rounded_turn(o.alpha_degrees, 6)},
         {"probability", rounded(o.probability, 6)},
     };
     if (widths[j])
@@ -169,7 +178,8 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
       verdict = "- (preferred)";
     }
     out << table_row("  %5d  %14s  %14s  %11s  %11s  %s\n", o.index,
-                  decimal(o.contact_normal_degrees, 3).c_str(), decimal(o.alpha_degrees, 3).c_str(),
+                  decimal(rounded_turn(o.contact_normal_degrees, 3), 3).c_str(),
+                  decimal(rounded_turn(o.alpha_degrees, 3), 3).c_str(),
                   decimal(o.probability, 4).c_str(), widths[j] ? decimal(*widths[j], digits).c_str() : "-",
                   verdict.c_str());
   }
@@ -183,15 +193,23 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
     return out.str();
   }
   const Guillotine_trap& t = design.trap;
-  out << "trap: phi = " << decimal(t.phi_degrees, 3) << " degrees to the travel direction";
-  if (options.gap_only)
+  const int phi_digits = tolerance_digits(t.phi_tolerance_degrees(), 3);
+  const int width_digits = tolerance_digits(t.width_tolerance(), digits);
+  out << "trap: phi = " << decimal(t.phi_degrees, phi_digits) << " degrees to the travel direction";
+  if (options.gap_only) {
     out << " (a gap trap: --gap fixes phi)\n";
-  else
-    out << ", feeds for phi in [" << decimal(t.phi_min_degrees, 3) << ", " << decimal(t.phi_max_degrees, 3) << "] (+-"
-        << decimal(t.phi_tolerance_degrees(), 3) << ")\n";
-  out << "      width g = " << decimal(t.width, digits) << " (perpendicular to the cut), feeds for g in ("
-      << decimal(t.width_min, digits) << ", " << decimal(t.width_max, digits) << "] (+-"
-      << decimal(t.width_tolerance(), digits) << ")\n";
+  } else {
+    // (Any angle short of 0 or 180 degrees, with --min-trap-angle 0: an
+    // open end, which rounding would print as the cut along the track.)
+    const bool open_low = options.min_trap_angle_degrees == 0 && t.phi_min_degrees < 1e-5;
+    const bool open_high = options.min_trap_angle_degrees == 0 && t.phi_max_degrees > 180 - 1e-5;
+    out << ", feeds for phi in " << (open_low ? "(0" : "[" + decimal(t.phi_min_degrees, phi_digits)) << ", "
+        << (open_high ? "180)" : decimal(t.phi_max_degrees, phi_digits) + "]") << " (+-"
+        << decimal(t.phi_tolerance_degrees(), phi_digits) << ")\n";
+  }
+  out << "      width g = " << decimal(t.width, width_digits) << " (perpendicular to the cut), feeds for g in ("
+      << decimal(t.width_min, width_digits) << ", " << decimal(t.width_max, width_digits) << "] (+-"
+      << decimal(t.width_tolerance(), width_digits) << ")\n";
   out << "      opening along the track g / sin(phi) = " << decimal(t.opening_length(), digits) << "\n";
   std::vector<int> falling;
   for (const auto& o : design.orientations)

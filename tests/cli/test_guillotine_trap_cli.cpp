@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -385,4 +386,60 @@ TEST_CASE("a cut nearly along the track is reported and drawn only in part", "[c
   } else {
     CHECK_THAT(r.out, !Catch::Matchers::Contains("warning: the cut is within"));
   }
+}
+
+namespace {
+
+std::string written(const Scratch_folder& folder, const std::string& name, const std::string& json) {
+  const std::string path = folder.file(name);
+  std::ofstream(path) << json;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("a black-box review's cases: shortfall, angles, tiny and huge parts, limits named by file", "[cli][trap]") {
+  const Scratch_folder folder;
+  // With no trap, the best cut and shortfall are the least short of every allowed cut's (an independent
+  // model: -2.88 at phi = 87 degrees), not the first one tried (120 degrees, short by 10.48).
+  const std::string heptagon = written(folder, "sf7_1.json",
+                                       R"({"vertices":[["-89","42"],["-88","-44"],["7","-64"],["38","-70"],)"
+                                       R"(["46","-22"],["49","1"],["43","74"]]})");
+  const auto none = trap_json({"--min-trap-angle", "60", "--orientation", "3", heptagon}, 1);
+  CHECK(none["best_shortfall"].get<double>() > -3.0);
+  CHECK(std::fabs(none["best_phi_deg"].get<double>() - 87) < 1);
+  // An orientation a hair short of 360 degrees reads 0, not 360.
+  const std::string flat = written(folder, "flat.json", R"({"vertices":[[0,0],[1000000000,1],[500000000,900000000]]})");
+  for (const auto& o : trap_json({flat})["stable_orientations"]) {
+    CHECK(o["alpha_deg"].get<double>() < 360);
+    CHECK(o["contact_normal_deg"].get<double>() < 360);
+  }
+  // A triangle 1e-50 across: widths to 10 significant digits, not 0; the text in exponent form. And
+  // 1e148 across: the text's widths in exponent form (fixed point printed 63 wrong digits).
+  const std::string tiny = written(folder, "tiny.json", R"({"vertices":[["0","0"],["1e-49","0"],["5e-50","9e-50"]]})");
+  const auto small = trap_json({tiny});
+  check_designed(small);
+  CHECK(small["trap"]["width"].get<double>() == Approx(5.0478e-50).epsilon(1e-4));
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {tiny}).out, Catch::Matchers::Contains("width g = 5.048e-50"));
+  const std::string huge = written(folder, "huge.json", R"({"vertices":[["0","0"],["1e149","0"],["5e148","9e148"]]})");
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {huge}).out, Catch::Matchers::Contains("width g = 5.047856277e+148"));
+  // A tolerance shows its digits: g = 8682.78 +- 0.49, not 8683 +- 0.
+  const std::string thin = written(folder, "thin.json", R"({"vertices":[[0,0],[100000,0],[50000,1]]})");
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {thin}).out, Catch::Matchers::Contains("(+-0.49)"));
+  // With --min-trap-angle 0 a range that reaches 180 degrees is open there.
+  const std::string pentagon =
+      written(folder, "o1_8.json", R"({"vertices":[["83","8"],["47","5"],["33","19"],["-34","-65"],["29","-45"]]})");
+  const auto open = trap_json({"--min-trap-angle", "0", "--orientation", "1", pentagon});
+  check_designed(open);
+  CHECK(open["trap"]["phi_range_deg"][1].get<double>() < 180);
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {"--min-trap-angle", "0", "--orientation", "1", pentagon}).out,
+             Catch::Matchers::Contains(", 180) (+-"));
+  // A part beyond the design's limits is named, among several.
+  const std::string needle = written(folder, "needle.json", R"({"vertices":[[0,0],[10000000,0],[5000000,1]]})");
+  const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("triangle.json"), needle});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains(needle + ": the part is"));
+  // The message for no trap at all is one sentence per part of it.
+  const auto equal = run_command(GUILLOTINE_TRAP_BINARY, {"--min-trap-angle", "89.999999999", part("triangle.json")});
+  CHECK_THAT(equal.out, Catch::Matchers::Contains("no stable orientation can be fed; for the most probable, orientation"));
 }

@@ -76,7 +76,7 @@ class PARTFEED_API Svg_path {
 class PARTFEED_API Svg_writer {
  public:
   // Numbers are printed with as many decimals as `resolution` (drawing units)
-  // needs, and no more (0 to 12). Throws std::invalid_argument unless
+  // needs, and no more (0 to 45). Throws std::invalid_argument unless
   // resolution is finite and > 0.
   explicit Svg_writer(double resolution = 0.01);
 

@@ -109,7 +109,9 @@ Svg_path& Svg_path::close() {
 
 Svg_writer::Svg_writer(double resolution) {
   if (!(resolution > 0) || !std::isfinite(resolution)) throw std::invalid_argument("Svg_writer: resolution must be positive");
-  decimals_ = std::clamp(static_cast<int>(std::ceil(-std::log10(resolution) - 1e-9)), 0, 12);
+  // (Up to 45 places: drawings take parts down to 1e-30 across, whose
+  // coordinates 12 places printed as 0.)
+  decimals_ = std::clamp(static_cast<int>(std::ceil(-std::log10(resolution) - 1e-9)), 0, 45);
 }
 
 void Svg_writer::set_title(const std::string& title) { title_ = title; }

@@ -434,6 +434,14 @@ TEST_CASE("a black-box review's cases: shortfall, angles, tiny and huge parts, l
   CHECK(open["trap"]["phi_range_deg"][1].get<double>() < 180);
   CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {"--min-trap-angle", "0", "--orientation", "1", pentagon}).out,
              Catch::Matchers::Contains(", 180) (+-"));
+  // Its drawing too: 12 decimals drew a part 1e-11 across in a view box of 0 by 0.
+  const std::string small_part = written(folder, "t12.json", R"({"vertices":[["0","0"],["1e-11","0"],["5e-12","9e-12"]]})");
+  const std::string drawing = folder.file("t12.svg");
+  REQUIRE(run_command(GUILLOTINE_TRAP_BINARY, {small_part, "--svg", drawing}).status == 0);
+  std::stringstream svg;
+  svg << std::ifstream(drawing).rdbuf();
+  CHECK_THAT(svg.str(), !Catch::Matchers::Contains("viewBox=\"0 0 0 0\""));
+  CHECK_THAT(svg.str(), Catch::Matchers::Contains("viewBox=\"-0.000000000006"));
   // A part beyond the design's limits is named, among several.
   const std::string needle = written(folder, "needle.json", R"({"vertices":[[0,0],[10000000,0],[5000000,1]]})");
   const auto r = run_command(GUILLOTINE_TRAP_BINARY, {"--format", "json", part("triangle.json"), needle});

@@ -354,10 +354,16 @@ class Profile {
       const double a = ends[i], b = ends[i + 1];
       if (i > 0) ts.push_back(a);
       const double hair = 1e-9 * (b - a);
-      add(a + hair, a, b);
-      add(b - hair, a, b);
       const double middle = 0.5 * (a + b);
       const Slab behind = slab_at(-middle), ahead = slab_at(width - middle);
+      // (Where the sides' vertices alone hold C above and below, so does the
+      // hull throughout: the larger slopes only add to it. On most parts
+      // most intervals are such.)
+      if (behind.inside && ahead.inside && behind.vertex_high + ahead.vertex_high >= 0.0 &&
+          behind.vertex_low + ahead.vertex_low <= 0.0)
+        continue;
+      add(a + hair, a, b);
+      add(b - hair, a, b);
       if (!behind.inside || !ahead.inside) continue;
       // (Slopes: behind, run t and height y0 - k t; ahead, run s and height z0 + k' s.)
       for (const bool top : {true, false}) {

@@ -542,11 +542,10 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     return design;
   }
 
-  // The design at `shift`, with the widths there and the shifts over which
-  // that width still feeds, checked by the brute-force sweep.
-  const auto design_at = [&](double shift, const Shift_values& at) {
-    Trap_design attempt = design;
-    Guillotine_trap& trap = attempt.trap;
+  // The trap at `shift`, with the width at the middle of its range there
+  // and the shifts over which that width still feeds.
+  const auto trap_at = [&](double shift, const Shift_values& at) {
+    Guillotine_trap trap;
     trap.width = 0.5 * (at.preferred + at.strongest_other);
     trap.width_min = at.strongest_other;
     trap.width_max = at.preferred;
@@ -558,10 +557,17 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     trap.phi_degrees = 90 - shift;
     trap.phi_min_degrees = 90 - shift_high;
     trap.phi_max_degrees = 90 - shift_low;
-    evaluate_design(part, push, safe, shift, attempt);
+    return trap;
+  };
+  // That trap, checked by the brute-force sweep.
+  const auto checked = [&](const Guillotine_trap& trap) {
+    Trap_design attempt = design;
+    attempt.trap = trap;
+    evaluate_design(part, push, safe, 90 - trap.phi_degrees, attempt);
     if (attempt.verified) attempt.status = Trap_status::designed;
     return attempt;
   };
+  const auto design_at = [&](double shift, const Shift_values& at) { return checked(trap_at(shift, at)); };
   const auto clean = [](const Trap_design& d) { return d.verified && d.physical_disagreements.empty(); };
   std::optional<Trap_design> first_verified;
   for (const auto& [best_shift, v] : ranked) {
@@ -570,14 +576,18 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     // (or on the allowed limit): phi goes to the middle of that range so
     // that both tolerances are useful, and the width to the middle of its
     // range there.
-    Trap_design attempt = design_at(best_shift, v);
+    const Guillotine_trap at_best_shift = trap_at(best_shift, v);
+    Guillotine_trap centred = at_best_shift;
     double middle = best_shift;
     if (!options.gap_only) {
-      middle = 90 - 0.5 * (attempt.trap.phi_min_degrees + attempt.trap.phi_max_degrees);
+      middle = 90 - 0.5 * (at_best_shift.phi_min_degrees + at_best_shift.phi_max_degrees);
       const Shift_values at_middle = search.direct(middle);
-      if (at_middle.lead() > least_lead) attempt = design_at(middle, at_middle);
-      else middle = best_shift;
+      if (at_middle.lead() > least_lead)
+        centred = trap_at(middle, at_middle);
+      else
+        middle = best_shift;
     }
+    const Trap_design attempt = checked(centred);
     if (clean(attempt)) return attempt;
     if (attempt.verified && !first_verified) first_verified = attempt;
     // A trap that the physical rule says carries a rejected orientation
@@ -585,7 +595,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     // of largest lead does not, the shift nearest the middle that does not
     // (by bisection), its range clipped there, at the middle of what is left.
     if (middle == best_shift) continue;
-    Trap_design at_best = design_at(best_shift, v);
+    const Trap_design at_best = checked(at_best_shift);
     if (!clean(at_best)) continue;
     double kept = best_shift, dropped = middle;
     for (int step = 0; step < 10; ++step) {

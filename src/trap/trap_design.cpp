@@ -591,9 +591,11 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
     if (clean(attempt)) return attempt;
     if (attempt.verified && !first_verified) first_verified = attempt;
     // A trap that the physical rule says carries a rejected orientation
-    // across does not work in practice. Where the middle does but the shift
-    // of largest lead does not, the shift nearest the middle that does not
-    // (by bisection), its range clipped there, at the middle of what is left.
+    // across does not work in practice. Where the trap at the middle does
+    // but the one at the shift of largest lead does not, the shift nearest
+    // the middle whose trap does not (by bisection) bounds the range on that
+    // side, and phi goes to the middle of what is left (ten more checks, on
+    // such parts only).
     if (middle == best_shift) continue;
     const Trap_design at_best = checked(at_best_shift);
     if (!clean(at_best)) continue;

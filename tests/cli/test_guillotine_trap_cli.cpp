@@ -410,7 +410,8 @@ TEST_CASE("a black-box review's cases: shortfall, angles, tiny and huge parts, l
   CHECK(std::fabs(none["best_phi_deg"].get<double>() - 87) < 1);
   // An orientation a hair short of 360 degrees reads 0, not 360.
   const std::string flat = written(folder, "flat.json", R"({"vertices":[[0,0],[1000000000,1],[500000000,900000000]]})");
-  for (const auto& o : trap_json({flat})["stable_orientations"]) {
+  const auto flat_design = trap_json({flat});
+  for (const auto& o : flat_design["stable_orientations"]) {
     CHECK(o["alpha_deg"].get<double>() < 360);
     CHECK(o["contact_normal_deg"].get<double>() < 360);
   }

@@ -23,7 +23,7 @@ std::string analysis_json(const Part& part, const Push_function& push) {
   for (const auto& s : push.stable_orientations()) {
     stable.push_back({
         {"index", s.index},
-        {"contact_normal_deg", rounded(s.contact_normal.degrees(), 9)},
+        {"contact_normal_deg", rounded_turn(s.contact_normal.degrees(), 9)},
         {"contact_normal_exact", exact_pair(s.contact_normal.x(), s.contact_normal.y())},
         {"probability", rounded(s.probability, 12)},
         {"basin_deg", {rounded(s.basin.begin().degrees(), 9), rounded(s.basin.end().degrees(), 9)}},

@@ -20,7 +20,7 @@ std::string fence_design_json(const Part& part, const Push_function& push, const
   for (const Fence& f : design.fences) {
     nlohmann::json fence = {
         {"index", f.index},
-        {"push_direction_deg", rounded(f.push_direction_degrees, 6)},
+        {"push_direction_deg", rounded_turn(f.push_direction_degrees, 6)},
         {"wall", wall_name(f.wall)},
         {"fence_angle_deg", rounded(f.fence_angle_degrees, 6)},
         {"tolerance_deg", rounded(f.tolerance_degrees, 6)},
@@ -38,7 +38,7 @@ std::string fence_design_json(const Part& part, const Push_function& push, const
   if (designed) {
     out["final"] = {
         {"orientation", design.final_orientation},
-        {"contact_normal_deg", rounded(design.final_contact_normal.degrees(), 6)},
+        {"contact_normal_deg", rounded_turn(design.final_contact_normal.degrees(), 6)},
         {"symmetry_order", design.symmetry_order},
         {"equivalent_orientations", design.verification.final_orientations},
     };
@@ -105,7 +105,7 @@ std::string fence_check_json(const Part& part, const std::vector<Fence>& fences,
   nlohmann::json list = nlohmann::json::array();
   for (const Fence& f : fences)
     list.push_back({{"index", f.index},
-                    {"push_direction_deg", rounded(f.push_direction_degrees, 6)},
+                    {"push_direction_deg", rounded_turn(f.push_direction_degrees, 6)},
                     {"wall", wall_name(f.wall)},
                     {"fence_angle_deg", rounded(f.fence_angle_degrees, 6)}});
   nlohmann::json out = {{"part", part.name()},

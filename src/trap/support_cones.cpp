@@ -32,6 +32,8 @@ double end_distance(const Radial_piece& piece, const Plane_vector& direction, do
 
 Support_cone::Side side_of(const Radial_piece& piece) { return {piece.edge, piece.distance}; }
 
+Plane_vector opposite(const Plane_vector& u) { return {-u.x, -u.y}; }
+
 // At a break where both ends step (a piece begins there and another half a
 // turn away), the chord there, with the farther limit each way, where
 // neither the cone that ends there nor the one that begins there holds it.
@@ -84,9 +86,9 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   breaks.reserve(2 * pieces.size() + 1);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const Radial_piece& p = pieces[k];
-    const Plane_vector opposite{-p.begin_direction.x, -p.begin_direction.y};
+    const Plane_vector away = opposite(p.begin_direction);
     breaks.push_back({p.begin, p.begin_direction, k, no_edge});
-    breaks.push_back({angle_among_begins(opposite, origin), opposite, no_edge, k});
+    breaks.push_back({angle_among_begins(away, origin), away, no_edge, k});
   }
   std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
   // (One break per angle, with what begins there either way.)
@@ -106,10 +108,12 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   merged.push_back(merged.front());
   merged.back().angle += two_pi;
 
+  // A piece begins there, and another half a turn away: both ends of the
+  // chord there can step.
+  const auto steps_both_ways = [](const Break& b) { return b.begins != no_edge && b.opposite_begins != no_edge; };
   const std::size_t count = pieces.size();
   std::vector<Support_cone> cones;
   cones.reserve(merged.size());
-  const auto opposite = [](const Plane_vector& u) { return Plane_vector{-u.x, -u.y}; };
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const Break& first = merged[k];
     const Break& last = merged[k + 1];
@@ -140,16 +144,13 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
                              ? behind.at_end
                              : end_distance(behind, opposite(last.direction), cone.end + pi);
     cone.farthest = std::max({cone.ahead_at_begin, cone.ahead_at_end, cone.behind_at_begin, cone.behind_at_end});
-    if (first.begins != no_edge && first.opposite_begins != no_edge && !cones.empty() &&
-        cones.back().end == cone.begin)
+    if (steps_both_ways(first) && !cones.empty() && cones.back().end == cone.begin)
       if (const auto chord = chord_between(cones.back(), cone)) cones.push_back(*chord);
     cones.push_back(cone);
   }
   // (And where the turn closes.)
-  const Break& closing = merged.front();
-  if (closing.begins != no_edge && closing.opposite_begins != no_edge && cones.size() > 1 &&
-      cones.back().end == cones.front().begin + two_pi)
-    if (auto chord = chord_between(cones.back(), cones.front())) cones.insert(cones.begin(), *chord);
+  if (steps_both_ways(merged.front()) && cones.size() > 1 && cones.back().end == cones.front().begin + two_pi)
+    if (const auto chord = chord_between(cones.back(), cones.front())) cones.insert(cones.begin(), *chord);
   return cones;
 }
 

@@ -15,6 +15,19 @@ namespace {
 
 constexpr double two_pi = 6.283185307179586476925286766559;
 
+// `x` in doubles: the middle of its interval where that is at most `room`
+// wide, else its exact value, rounded.
+double to_double_within(const exact::FT& x, double room) {
+  const auto [low, high] = CGAL::to_interval(x);
+  return high - low <= room ? 0.5 * (low + high) : CGAL::to_double(x.exact());
+}
+
+// The same to within a few units in its last place.
+double to_close_double(const exact::FT& x) {
+  const auto [low, high] = CGAL::to_interval(x);
+  return to_double_within(x, 1e-15 * std::fabs(0.5 * (low + high)));
+}
+
 // Coordinates in doubles to 1e-13 of the part's size whatever the lazy
 // numbers' state: the middle of a number's interval where that is that
 // narrow (almost always: then the value CGAL's to_double gives), else its
@@ -30,10 +43,7 @@ class Coordinates {
         reach = std::max({reach, std::fabs(low), std::fabs(high)});
     room_ = 1e-13 * reach;
   }
-  double operator()(const exact::FT& x) const {
-    const auto [low, high] = CGAL::to_interval(x);
-    return high - low <= room_ ? 0.5 * (low + high) : CGAL::to_double(x.exact());
-  }
+  double operator()(const exact::FT& x) const { return to_double_within(x, room_); }
   double angle(const exact::Vector& v) const {
     const double a = std::atan2((*this)(v.y()), (*this)(v.x()));
     return a < 0 ? a + two_pi : a;
@@ -49,13 +59,6 @@ exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge
   return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
 }
 
-// A number in doubles to within a few units in its last place: the middle of
-// its interval where that is that narrow, else its exact value.
-double to_close_double(const exact::FT& x) {
-  const auto [low, high] = CGAL::to_interval(x);
-  const double middle = 0.5 * (low + high);
-  return high - low <= 1e-15 * std::fabs(middle) ? middle : CGAL::to_double(x.exact());
-}
 
 }  // namespace
 

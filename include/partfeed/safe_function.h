@@ -110,7 +110,7 @@ class PARTFEED_API Safe_function {
 
   // F_safe at alpha (degrees, any finite value, taken mod 360) and what
   // bounds it: O(n log n) at worst, far less on most parts (4 us at 10^3
-  // vertices and 45 us at 10^5 on the benchmark's stars, docs/PERFORMANCE.md).
+  // vertices and 37 us at 10^5 on the benchmark's stars, docs/PERFORMANCE.md).
   // Throws std::invalid_argument for a non-finite alpha; operator() likewise.
   Safe_value at(double alpha_degrees) const;
   // F_safe alone, the same value as at(alpha).width without naming the

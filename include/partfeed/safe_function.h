@@ -13,10 +13,10 @@
 // exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
 // size, on long thin parts too: on needles of several shapes 10^2 to 10^10
 // times as long as wide, every width measured lies within the brute-force
-// sweep's bounds (which allow 1e-12 of the size for rounding). Less closely
-// where C lies within about 1e-15 of the size of an edge's line, and on
-// gears whose radial edges lie exactly opposite, where widths were found
-// up to 0.09 of the size too narrow at 3 of 2,336 orientations. Trap design
+// sweep's bounds (which allow 1e-12 of the size for rounding), and so is
+// every width at 10,176 orientations of gears whose radial edges lie
+// exactly opposite. Less closely where C lies within about 1e-15 of the
+// size of an edge's line (up to 0.012 of the size too wide). Trap design
 // refuses parts beyond 10^6 times as long as wide, whose orientations its
 // 1e-6 of the diameter for ties cannot tell apart.
 

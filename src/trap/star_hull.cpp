@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/exact_kernel.h"
+#include "trap/angular_intervals.h"
 
 namespace partfeed::trap_detail {
 
@@ -59,6 +60,26 @@ exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge
   return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
 }
 
+// Sets each piece's `opposite`: the piece whose begin lies half a turn from
+// its own, as `exactly_opposite(a, b)` decides for pieces a and b. Only
+// begins within rounding of that are tested (a neighbour's either side of
+// the rounded opposite angle), so the exact test runs on symmetric parts
+// only, once per pair of vertices seen opposite.
+template <class Exactly_opposite>
+void link_opposite_begins(Star_hull& hull, const Exactly_opposite& exactly_opposite) {
+  auto& pieces = hull.pieces;
+  if (pieces.size() < 2) return;
+  constexpr double near = 1e-9;  // radians; rounded angles are within 1e-12
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const double target = pieces[k].begin + 0.5 * two_pi;
+    const std::size_t holding = interval_at(pieces, target);
+    for (const std::size_t j : {holding, (holding + 1) % pieces.size()})
+      if (j != k && std::fabs(std::remainder(pieces[j].begin - target, two_pi)) <= near && exactly_opposite(k, j)) {
+        pieces[k].opposite = j;
+        break;
+      }
+  }
+}
 
 }  // namespace
 
@@ -174,6 +195,7 @@ Star_hull build_star_hull(const Part& part) {
     return radial_distance(piece, approximate(event_vector[k]));
   };
   Star_hull hull;
+  std::vector<std::size_t> begin_event;  // each piece's
   for (std::size_t k = 0; k < events; ++k) {
     double begin = event_angle[k];
     double end = k + 1 < events ? event_angle[k + 1] : event_angle[0] + two_pi;
@@ -204,6 +226,7 @@ Star_hull build_star_hull(const Part& part) {
     }
     piece.at_begin = at_event(piece, k);
     hull.pieces.push_back(piece);
+    begin_event.push_back(k);
   }
   hull.pieces.back().at_end = at_event(hull.pieces.back(), 0);
   if (hull.pieces.size() > 1 && hull.pieces.front().edge == hull.pieces.back().edge &&
@@ -213,8 +236,15 @@ Star_hull build_star_hull(const Part& part) {
     front.begin = back.begin - two_pi;
     front.begin_direction = back.begin_direction;
     front.at_begin = back.at_begin;
+    begin_event.front() = begin_event.back();
     hull.pieces.pop_back();
+    begin_event.pop_back();
   }
+  link_opposite_begins(hull, [&](std::size_t a, std::size_t b) {
+    const exact::Vector& u = event_vector[begin_event[a]];
+    const exact::Vector& v = event_vector[begin_event[b]];
+    return CGAL::orientation(u, v) == CGAL::COLLINEAR && u * v < 0;
+  });
 
   return hull;
 }

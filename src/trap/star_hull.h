@@ -16,6 +16,9 @@ namespace partfeed::trap_detail {
 // notch), so that end of a support segment is C itself.
 constexpr std::size_t no_edge = static_cast<std::size_t>(-1);
 
+// No piece (see Radial_piece::opposite).
+constexpr std::size_t no_piece = static_cast<std::size_t>(-1);
+
 struct Plane_vector {
   double x = 0, y = 0;
 };
@@ -35,6 +38,12 @@ struct Radial_piece {
   // badly conditioned, and came out 1e-8 of the size too long at 10^7:1.
   Plane_vector begin_direction;    // from C along begin: the vertex there (doubles)
   double at_begin = 0, at_end = 0;  // the distance from C along begin and end (where a vertex lies there, its own)
+  // The piece that begins exactly half a turn from this one's begin (decided
+  // exactly), or no_piece. The support cones' breaks there must be one: two
+  // vertex vectors exactly opposite but of different lengths can round to
+  // angles an ulp from opposite, and the chord with both ends' farther
+  // limits would then be lost (gears came out 0.18 of their size narrow).
+  std::size_t opposite = no_piece;
 };
 
 struct Star_hull {

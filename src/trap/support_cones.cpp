@@ -61,8 +61,9 @@ std::optional<Support_cone> chord_between(const Support_cone& before, const Supp
 }
 
 // The angle of `direction`, among the pieces' begins (which run one turn
-// from `origin`): taken as the begins' are, so that a vertex exactly
-// opposite another gets the same angle, and the two breaks are one.
+// from `origin`): taken as the begins' are, so that it sorts among them as
+// the directions do. (Where a begin lies exactly opposite, its own angle is
+// taken instead: see Radial_piece::opposite.)
 double angle_among_begins(const Plane_vector& direction, double origin) {
   double angle = std::atan2(direction.y, direction.x);
   if (angle < 0) angle += two_pi;
@@ -87,8 +88,9 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const Radial_piece& p = pieces[k];
     const Plane_vector away = opposite(p.begin_direction);
+    const double away_angle = p.opposite != no_piece ? pieces[p.opposite].begin : angle_among_begins(away, origin);
     breaks.push_back({p.begin, p.begin_direction, k, no_edge});
-    breaks.push_back({angle_among_begins(away, origin), away, no_edge, k});
+    breaks.push_back({away_angle, away, no_edge, k});
   }
   std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
   // (One break per angle, with what begins there either way.)

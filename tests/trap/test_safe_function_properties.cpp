@@ -263,15 +263,18 @@ TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within
   // of the size too wide. A centrally symmetric needle (10^9 : 1), whose opposite breaks one ulp apart
   // fell back to the badly conditioned crossing: up to 1.6e-7 too wide. And a gear whose radial edges lie
   // exactly opposite: at their line both ends step, and the chord with both farther limits belongs to no
-  // cone: 0.32 of the size too narrow. (Where C lies on an edge's line to rounding, so does it in the
-  // sweep's outline in doubles: there the bounds hold to 1e-9 of the size.)
+  // cone: 0.32 of the size too narrow. And another such gear, whose opposite vertices, of different
+  // lengths, round to angles an ulp from opposite: its breaks stayed two, and F_safe came out up to 0.18
+  // of the size too narrow. (Where C lies on an edge's line to rounding, so does it in the sweep's outline
+  // in doubles: there the bounds hold to 1e-9 of the size.)
   struct Case {
     const char* file;
     double slack;  // of the size
   };
   for (const Case& c : {Case{"triangle_c_on_edge_line.json", 1e-9}, Case{"comb_c_on_hull_edge_line.json", 1e-9},
                         Case{"needle_c_near_edge.json", 1e-12}, Case{"needle_centrally_symmetric.json", 1e-12},
-                        Case{"gear_opposite_radial_edges.json", 1e-12}}) {
+                        Case{"gear_opposite_radial_edges.json", 1e-12},
+                        Case{"gear_rounded_opposite_breaks.json", 1e-12}}) {
     const Part part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + c.file);
     const Safe_function safe(part);
     const trap_check::Outline sweep = sweep_outline(part);

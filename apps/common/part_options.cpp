@@ -6,15 +6,24 @@
 
 namespace partfeed::cli {
 
+namespace {
+
+constexpr const char* files_option = "PART";
+constexpr const char* analyze_option = "--analyze";
+constexpr const char* symmetry_option = "--symmetry-tolerance";
+constexpr const char* format_option = "--format";
+
+}  // namespace
+
 void add_part_options(CLI::App& app, Part_options& options) {
-  app.add_option("PART", options.files, "Part files (JSON or WKT); several give one result per part, in order")
+  app.add_option(files_option, options.files, "Part files (JSON or WKT); several give one result per part, in order")
       ->required();
-  app.add_flag("--analyze", options.analyze,
+  app.add_flag(analyze_option, options.analyze,
                "Print the part analysis (hull, stable orientations, symmetry) instead of a design");
-  app.add_option("--symmetry-tolerance", options.symmetry_tolerance,
+  app.add_option(symmetry_option, options.symmetry_tolerance,
                  "Degrees within which the push function counts as symmetric (default 0.01)")
       ->check(CLI::Range(0.0, 0.999));
-  app.add_option("--format", options.format, "Output format: text or json (JSON Lines for several parts)")
+  app.add_option(format_option, options.format, "Output format: text or json (JSON Lines for several parts)")
       ->check(CLI::IsMember({"text", "json"}));
 }
 
@@ -30,6 +39,20 @@ bool refuses_svg(const std::string& program, const std::string& svg_file, const 
     return true;
   }
   check_writable(svg_file);
+  return false;
+}
+
+bool refuses_design_options(const std::string& program, const CLI::App& app, const Part_options& options) {
+  if (!options.analyze) return false;
+  for (const CLI::Option* option : app.get_options()) {
+    const std::string name = option->get_name();
+    const bool analysis_option =
+        name == files_option || name == analyze_option || name == symmetry_option || name == format_option;
+    if (option->count() == 0 || analysis_option || name == "--help") continue;
+    std::cerr << program << ": " << name << " is a design option; --analyze prints the part analysis and designs "
+              << "nothing (see --help)\n";
+    return true;
+  }
   return false;
 }
 

@@ -33,4 +33,10 @@ void add_part_options(CLI::App& app, Part_options& options);
 bool refuses_svg(const std::string& program, const std::string& svg_file, const Part_options& options,
                  const char* tool_refusal = nullptr);
 
+// Whether the tool must refuse options given with --analyze: it prints the
+// part analysis and designs nothing, so a design option (any but those
+// add_part_options adds, and --help) would be ignored without a word. The
+// refusal names the first such option, as refuses_svg prints it.
+bool refuses_design_options(const std::string& program, const CLI::App& app, const Part_options& options);
+
 }  // namespace partfeed::cli

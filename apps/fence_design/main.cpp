@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     const char* push_plan_refusal =
         options.unconstrained ? "--svg draws fences on a belt; a push plan (--unconstrained) has none" : nullptr;
     if (refuses_svg("fence_design", svg_file, common, push_plan_refusal)) return bad_input;
+    if (refuses_design_options("fence_design", app, common)) return bad_input;
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
     if (final_edge > 0) options.final_edge = final_edge;
     options.validate();

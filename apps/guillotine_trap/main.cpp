@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     }
     const Output_format output = common.output();
     if (refuses_svg("guillotine_trap", svg_file, common)) return bad_input;
+    if (refuses_design_options("guillotine_trap", app, common)) return bad_input;
     if (analyze) return analyze_parts(files, output, symmetry_tolerance);
 
     std::vector<Job> jobs;

@@ -295,6 +295,34 @@ TEST_CASE("option --analyze still prints the part analysis", "[cli][trap]") {
   CHECK(trap.status == 0);
   CHECK(trap.out == fence.out);
   CHECK_THAT(trap.out, Catch::Matchers::Contains("stable orientations"));
+  // The options the analysis reads are taken with it.
+  const auto json = run_command(GUILLOTINE_TRAP_BINARY, {"--analyze", "--format", "json", "--symmetry-tolerance", "0.1",
+                                                         part("seed000_example.json")});
+  CHECK(json.status == 0);
+  CHECK(json.err.empty());
+}
+
+TEST_CASE("a design option with --analyze is an error, not ignored", "[cli][trap]") {
+  // (A black-box review's: --analyze --orientation 7 printed the analysis and said nothing.)
+  struct Case {
+    const char* binary;
+    std::vector<std::string> options;
+    const char* named;
+  };
+  for (const Case& c : {Case{GUILLOTINE_TRAP_BINARY, {"--orientation", "7"}, "--orientation"},
+                        Case{GUILLOTINE_TRAP_BINARY, {"--gap"}, "--gap"},
+                        Case{GUILLOTINE_TRAP_BINARY, {"--min-trap-angle", "30"}, "--min-trap-angle"},
+                        Case{FENCE_DESIGN_BINARY, {"--final-edge", "2"}, "--final-edge"},
+                        Case{FENCE_DESIGN_BINARY, {"--check", "10,-20"}, "--check"}}) {
+    std::vector<std::string> arguments = c.options;
+    arguments.push_back("--analyze");
+    arguments.push_back(part("seed000_example.json"));
+    const auto r = run_command(c.binary, arguments);
+    INFO(c.binary << " " << c.named);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Matchers::Contains(std::string(c.named) + " is a design option; --analyze"));
+  }
 }
 
 TEST_CASE("option --svg draws the track, the cut and the part in every stable orientation", "[cli][trap][svg]") {

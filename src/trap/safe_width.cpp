@@ -25,17 +25,23 @@ struct Corner {
   std::size_t cone = 0;
 };
 
-// A cone whose front reach shrinks as its rear reach grows: R = x / (p x + q)
-// for x = L in [low, high], q < 0 < p.
+// A cone whose front reach shrinks as its rear reach grows: R = x / (p x - k)
+// for x = L in [low, high], k > 0, p = 1 / Ra + k / La (through its low end).
+// Evaluated from that end, x / (x / Ra + k (x - La) / La), whose terms are
+// never negative: where C lies very near an edge's line, p and k are huge,
+// and p x - k, their difference, lost every digit (a triangle with C 1e-33
+// above its base got F_safe 0.16 of its size too wide).
 struct Curve {
-  double low = 0, ahead_at_low = 0;  // (La, Ra)
+  double low = 0, ahead_at_low = 0;  // (La, Ra), both > 0
   double high = 0;                   // Lb
-  double p = 0, q = 0;
+  double k = 0;
+  double inverse_ahead_at_low = 0, k_over_low = 0;  // 1 / Ra, k / La
+  double p = 0;                                     // their sum
   std::size_t cone = 0;
   bool saturated = false;  // the sweep is past its low end
   bool growing = false;    // it entered the sweep undominated
 
-  double ahead_at(double x) const { return x / (p * x + q); }
+  double ahead_at(double x) const { return x / (x * inverse_ahead_at_low + k_over_low * std::max(0.0, x - low)); }
 };
 
 struct Reaches {
@@ -57,22 +63,25 @@ void add_chords(const Support_cone& cone, std::size_t index, double cos_alpha, d
   const double behind_high = end_x > 0 ? cone.behind_at_end * end_x : 0;
   if (cone.ahead.edge != no_edge && cone.behind.edge != no_edge) {
     // With t = tan(gamma): R = d1 / (A1 + B1 t) and L = d2 / (A2 + B2 t),
-    // (A, B) the edges' normals turned by alpha.
+    // (A, B) the edges' normals turned by alpha; without t, R = x / (p x - k)
+    // with k = -B1 d2 / (B2 d1), and p through the low end.
     const Support_cone::Unit& n1 = cone.ahead_normal;
     const Support_cone::Unit& n2 = cone.behind_normal;
-    const double a1 = cos_alpha * n1.x - sin_alpha * n1.y, b1 = sin_alpha * n1.x + cos_alpha * n1.y;
-    const double a2 = -(cos_alpha * n2.x - sin_alpha * n2.y), b2 = -(sin_alpha * n2.x + cos_alpha * n2.y);
+    const double b1 = sin_alpha * n1.x + cos_alpha * n1.y;
+    const double b2 = -(sin_alpha * n2.x + cos_alpha * n2.y);
     const double d1 = cone.ahead.distance, d2 = cone.behind.distance;
     if (b1 * b2 < 0 && std::fabs(b1) > flat_slope && std::fabs(b2) > flat_slope) {
       Curve curve;
-      curve.q = b1 * d2 / (b2 * d1);
-      curve.p = (a1 - b1 * a2 / b2) / d1;
+      curve.k = -b1 * d2 / (b2 * d1);
       curve.cone = index;
       const bool rising = behind_high > behind_low;
       curve.low = rising ? behind_low : behind_high;
       curve.high = rising ? behind_high : behind_low;
       curve.ahead_at_low = rising ? ahead_low : ahead_high;
-      if (curve.high > curve.low && curve.p > 0) {
+      if (curve.high > curve.low && curve.low > 0 && curve.ahead_at_low > 0) {
+        curve.inverse_ahead_at_low = 1 / curve.ahead_at_low;
+        curve.k_over_low = curve.k / curve.low;
+        curve.p = curve.inverse_ahead_at_low + curve.k_over_low;
         out.curves.push_back(curve);
         return;
       }
@@ -253,7 +262,7 @@ void reaches_at(const Cone_index& index, double alpha, const Evaluation_shortcut
     if (!shortcuts.skip_outreached_cones) return true;
     for (std::size_t i = corners; i < out.corners.size(); ++i) staircase.add(out.corners[i].behind, out.corners[i].ahead);
     // (A curve enters by its low end only, the chord drop_dominated trusts
-    // too: along it the sweep evaluates R = x / (p x + q), whose rounding
+    // too: along it the sweep evaluates R = x / (p x - k), whose rounding
     // at the high end can exceed that of the products.)
     for (std::size_t i = curves; i < out.curves.size(); ++i) staircase.add(out.curves[i].low, out.curves[i].ahead_at_low);
     return true;
@@ -527,21 +536,34 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
   growing.clear();
 
   // h(x) on the current interval, and which cone gives it.
-  auto front_reach = [&](double x) {
+  // At a candidate x found in closed form, the reach there of the curves
+  // that define it, known in closed form too: where a curve falls steeply
+  // from its low end (C very near an edge's line), x rounds onto that end or
+  // a step past it, where the curve's formula gives the low end's reach, or
+  // almost none, instead.
+  struct Known_reach {
+    std::size_t curve = none, other_curve = none;  // indices into curves
+    double reach = 0;
+  };
+  auto reach_of = [&](std::size_t g, double x, const Known_reach& known) {
+    return g == known.curve || g == known.other_curve ? known.reach : curves[g].ahead_at(x);
+  };
+  // h(x) on the current interval, and which cone gives it.
+  auto front_reach = [&](double x, const Known_reach& known) {
     double value = constant;
     std::size_t cone = constant_cone;
     for (std::size_t g : growing) {
-      const double r = curves[g].ahead_at(x);
+      const double r = reach_of(g, x, known);
       if (r > value) value = r, cone = curves[g].cone;
     }
     return std::make_pair(value, cone);
   };
-  auto offer_at = [&](double x, std::size_t behind_cone) {
-    auto [front, ahead_cone] = front_reach(x);
+  auto offer_at = [&](double x, std::size_t behind_cone, const Known_reach& known = {}) {
+    auto [front, ahead_cone] = front_reach(x, known);
     // Where the cone that sets x also reaches (to rounding) as far ahead as
     // the best, it is the bound: one cone's shortest chord, not a pair.
     for (std::size_t g : growing)
-      if (curves[g].cone == behind_cone && curves[g].ahead_at(x) >= front * (1 - 1e-9)) ahead_cone = behind_cone;
+      if (curves[g].cone == behind_cone && reach_of(g, x, known) >= front * (1 - 1e-9)) ahead_cone = behind_cone;
     // Just past x = 0 only chords that reach behind C count: where C lies
     // outside the part, those may reach less far ahead than the part's front.
     if (behind_cone == none) {
@@ -594,20 +616,32 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
     // horizontal length is least, or where h changes hands.
     offer_at(upper, upper_cone);
     offer_at(lower, cone_of(events[i]));
-    auto inside = [&](double x) { return x > lower && x < upper; };
+    // A candidate within rounding of the interval is taken at its nearer end
+    // (one an ulp below the low end of a curve that falls steeply from it
+    // was the curve's least length).
+    const double rounding = 4 * std::numeric_limits<double>::epsilon() * upper;
+    auto offer_inside = [&](double x, std::size_t behind_cone, const Known_reach& known) {
+      if (x >= lower - rounding && x <= upper + rounding)
+        offer_at(std::clamp(x, lower, upper), behind_cone, known);
+    };
     for (std::size_t a = 0; a < growing.size(); ++a) {
-      const Curve& c = curves[growing[a]];
-      const double least = (std::sqrt(-c.q) - c.q) / c.p;
-      if (inside(least)) offer_at(least, c.cone);
-      if (constant > 0 && c.p * constant > 1) {
-        const double meets_constant = constant * c.q / (1 - c.p * constant);
-        if (inside(meets_constant)) offer_at(meets_constant, c.cone);
-      }
+      const std::size_t g = growing[a];
+      const Curve& c = curves[g];
+      // (There p x - k = sqrt(k), so R = x / sqrt(k).)
+      const double least = (std::sqrt(c.k) + c.k) / c.p;
+      offer_inside(least, c.cone, {g, none, least / std::sqrt(c.k)});
+      // (p constant - 1, from the low end, as ahead_at is.)
+      const double past_constant = (constant - c.ahead_at_low) * c.inverse_ahead_at_low + constant * c.k_over_low;
+      if (constant > 0 && past_constant > 0) offer_inside(constant * c.k / past_constant, c.cone, {g, none, constant});
       for (std::size_t b = a + 1; b < growing.size(); ++b) {
         const Curve& d = curves[growing[b]];
         if (c.p == d.p) continue;
-        const double crossing = (d.q - c.q) / (c.p - d.p);
-        if (inside(crossing)) offer_at(crossing, c.cone);
+        const double crossing = std::clamp((c.k - d.k) / (c.p - d.p), lower, upper);
+        // (Both reach as far there: the reach of the one that falls less
+        // steeply, whose formula rounds less, |dR/dx| = k (R / x)^2.)
+        const double from_c = c.ahead_at(crossing), from_d = d.ahead_at(crossing);
+        const bool c_steeper = c.k * from_c * from_c > d.k * from_d * from_d;
+        offer_inside((c.k - d.k) / (c.p - d.p), c.cone, {g, growing[b], c_steeper ? from_d : from_c});
       }
     }
   }

@@ -10,7 +10,7 @@
 // safe iff g <= x + h(x) for all x in [0, g], so
 //     F_safe(alpha) = inf over x >= 0 of (x + h(x)).
 // On one cone both reaches move monotonically with the chord's direction; in
-// (1/L, 1/R) the cone is a straight segment, so R = x / (p x + q) along it,
+// (1/L, 1/R) the cone is a straight segment, so R = x / (p x - k) along it,
 // and the infimum lies at a jump of h, at a crossing of two cones, or where
 // one cone's horizontal length is least: each is a closed-form candidate.
 

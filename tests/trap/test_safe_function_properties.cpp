@@ -292,6 +292,55 @@ TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within
   }
 }
 
+TEST_CASE("F_safe where C lies a hair above an edge agrees with the sweep and varies continuously with the hair",
+          "[trap][property]") {
+  // A triangle with C 10^-3 to 10^-60 of its size above its base. The curve of a cone with a chord's end on
+  // the base, R = x / (p x - k), has p and k near 1 / distance: p x - k lost every digit, and where the curve
+  // falls steeply from its low end, its least length x + R rounded an ulp below that end and was not
+  // offered. F_safe came out up to 0.18 of the size too wide (from 10^-33 on). Untouched, the part's
+  // coordinates in doubles keep C above the base, so the sweep's bounds hold. Turned by an exact rotation,
+  // they do not (the sweep then sees C on the base's line), so there F_safe is checked against its own limit:
+  // it changes with the square root of the hair, so by 1e-15 of the size at most from 10^-30 on.
+  const Rational cos_turn(3, 5), sin_turn(4, 5);
+  const auto turned = [&](Rational_point p, int turns) {
+    for (int t = 0; t < turns; ++t) {
+      Rational x = cos_turn * p.x - sin_turn * p.y, y = sin_turn * p.x + cos_turn * p.y;
+      x.canonicalize();
+      y.canonicalize();
+      p = {x, y};
+    }
+    return p;
+  };
+  for (const int turns : {0, 1, 3, 5}) {
+    std::vector<double> limit;  // F_safe at the finest hair, per orientation
+    for (int digits = 60; digits >= 3; digits -= 3) {
+      std::vector<Rational_point> vertices{{Rational(0), Rational(0)}, {Rational(5, 2), Rational(0)},
+                                           {Rational(6, 5), Rational(1)}};
+      for (auto& v : vertices) v = turned(v, turns);
+      const Rational hair("1/1" + std::string(static_cast<std::size_t>(digits), '0'));
+      const Part part(vertices, turned({Rational(7, 10), hair}, turns));
+      const Safe_function safe(part);
+      const trap_check::Outline sweep = sweep_outline(part);
+      const double slack = 1e-12 * part.diameter();
+      for (int k = 0; k < 360; ++k) {
+        const double alpha = 0.5 * k + 0.0731;
+        const double width = safe(alpha);
+        INFO(turns << " turns, C 1e-" << digits << " above the base, alpha " << std::setprecision(17) << alpha
+                   << ": F_safe " << width);
+        if (digits == 60) limit.push_back(width);
+        if (digits >= 30) CHECK(std::fabs(width - limit[static_cast<std::size_t>(k)]) <= slack);
+        if (turns == 0) {
+          const trap_check::Width_bounds bounds =
+              trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
+          INFO("sweep [" << bounds.lower << ", " << bounds.upper << "]");
+          CHECK(width >= bounds.lower - slack);
+          CHECK(width <= bounds.upper + slack);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap][property]") {
   // Safe_function finds the front or rear hull vertex by binary search on
   // the hull's edge directions; a pass over every vertex (largest x along

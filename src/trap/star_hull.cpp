@@ -60,24 +60,24 @@ exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge
   return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
 }
 
-// Sets each piece's `opposite`: the piece whose begin lies half a turn from
-// its own, as `exactly_opposite(a, b)` decides for pieces a and b. Only
-// begins within rounding of that are tested (a neighbour's either side of
-// the rounded opposite angle), so the exact test runs on symmetric parts
-// only, once per pair of vertices seen opposite.
-template <class Exactly_opposite>
-void link_opposite_begins(Star_hull& hull, const Exactly_opposite& exactly_opposite) {
+// Sets each piece's `opposite`: the piece whose begin lies nearest half a
+// turn from its own, where that is within rounding, and the side, as
+// `side_of_opposite(a, b)` decides exactly for pieces a and b (the side of
+// a's begin turned half a turn, against b's begin). Only begins within
+// rounding are tested (a neighbour's either side of the rounded opposite
+// angle), so the exact test runs on symmetric and near-degenerate parts only.
+template <class Side_of_opposite>
+void link_opposite_begins(Star_hull& hull, const Side_of_opposite& side_of_opposite) {
   auto& pieces = hull.pieces;
   if (pieces.size() < 2) return;
   constexpr double near = 1e-9;  // radians; rounded angles are within 1e-12
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const double target = pieces[k].begin + 0.5 * two_pi;
     const std::size_t holding = interval_at(pieces, target);
-    for (const std::size_t j : {holding, (holding + 1) % pieces.size()})
-      if (j != k && std::fabs(std::remainder(pieces[j].begin - target, two_pi)) <= near && exactly_opposite(k, j)) {
-        pieces[k].opposite = j;
-        break;
-      }
+    const auto apart = [&](std::size_t j) { return std::fabs(std::remainder(pieces[j].begin - target, two_pi)); };
+    std::size_t nearest = holding;
+    if (apart((holding + 1) % pieces.size()) < apart(holding)) nearest = (holding + 1) % pieces.size();
+    if (nearest != k && apart(nearest) <= near) pieces[k].opposite = {nearest, side_of_opposite(k, nearest)};
   }
 }
 
@@ -241,10 +241,20 @@ Star_hull build_star_hull(const Part& part) {
     begin_event.pop_back();
   }
   link_opposite_begins(hull, [&](std::size_t a, std::size_t b) {
-    const exact::Vector& u = event_vector[begin_event[a]];
-    const exact::Vector& v = event_vector[begin_event[b]];
-    return CGAL::orientation(u, v) == CGAL::COLLINEAR && u * v < 0;
+    const exact::Vector away = -event_vector[begin_event[a]];
+    return static_cast<int>(CGAL::orientation(event_vector[begin_event[b]], away));
   });
+  const std::size_t count = hull.pieces.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    Radial_piece::Opposite& near = hull.pieces[k].opposite;
+    if (near.piece == no_piece || near.side == 0) continue;
+    near.holding = near.side > 0 ? near.piece : (near.piece + count - 1) % count;
+    const std::size_t edge = hull.pieces[near.holding].edge;
+    if (edge == none) continue;  // (distance 0: C itself)
+    const exact::Vector away = -event_vector[begin_event[k]];
+    const Plane_vector along = approximate(away);
+    near.distance = to_close_double(ray_parameter(from_c[edge], edge_from(edge), away)) * std::hypot(along.x, along.y);
+  }
 
   return hull;
 }

@@ -16,7 +16,7 @@ namespace partfeed::trap_detail {
 // notch), so that end of a support segment is C itself.
 constexpr std::size_t no_edge = static_cast<std::size_t>(-1);
 
-// No piece (see Radial_piece::opposite).
+// No piece (see Radial_piece::Opposite).
 constexpr std::size_t no_piece = static_cast<std::size_t>(-1);
 
 struct Plane_vector {
@@ -38,12 +38,27 @@ struct Radial_piece {
   // badly conditioned, and came out 1e-8 of the size too long at 10^7:1.
   Plane_vector begin_direction;    // from C along begin: the vertex there (doubles)
   double at_begin = 0, at_end = 0;  // the distance from C along begin and end (where a vertex lies there, its own)
-  // The piece that begins exactly half a turn from this one's begin (decided
-  // exactly), or no_piece. The support cones' breaks there must be one: two
-  // vertex vectors exactly opposite but of different lengths can round to
-  // angles an ulp from opposite, and the chord with both ends' farther
-  // limits would then be lost (gears came out 0.18 of their size narrow).
-  std::size_t opposite = no_piece;
+  // The piece whose begin lies nearest half a turn from this one's begin,
+  // where that is within rounding (else no_piece), and on which side of that
+  // begin the half turn lies, decided exactly. The support cones' breaks
+  // must keep that order, which rounded angles need not:
+  // - two vertex vectors exactly opposite but of different lengths can round
+  //   to angles an ulp apart: the breaks must be one, or the chord with both
+  //   ends' farther limits is lost (gears came out 0.18 of their size narrow);
+  // - where C lies within rounding of an edge's line, its two vertices are
+  //   all but opposite, and the sliver of a cone between them must lie on
+  //   the right side (its chords run along the edge, from end to end).
+  // Where the half turn is not exactly that begin, the piece it lies in and
+  // the distance from C along it to that piece's edge, exact, then rounded:
+  // the edge is seen almost edge-on there (the two vertices all but opposite
+  // from C), so the crossing in doubles would be badly conditioned (it was
+  // 2e-7 too far on a needle 4e9 long, beyond the part's own front).
+  struct Opposite {
+    std::size_t piece = no_piece;
+    int side = 0;  // -1 clockwise of its begin, 0 on it, +1 counter-clockwise
+    std::size_t holding = no_piece;
+    double distance = 0;
+  } opposite;
 };
 
 struct Star_hull {

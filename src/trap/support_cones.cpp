@@ -4,7 +4,6 @@
 #include <cmath>
 #include <optional>
 
-#include "trap/angular_intervals.h"
 
 namespace partfeed::trap_detail {
 
@@ -62,8 +61,7 @@ std::optional<Support_cone> chord_between(const Support_cone& before, const Supp
 
 // The angle of `direction`, among the pieces' begins (which run one turn
 // from `origin`): taken as the begins' are, so that it sorts among them as
-// the directions do. (Where a begin lies exactly opposite, its own angle is
-// taken instead: see Radial_piece::opposite.)
+// the directions do.
 double angle_among_begins(const Plane_vector& direction, double origin) {
   double angle = std::atan2(direction.y, direction.x);
   if (angle < 0) angle += two_pi;
@@ -71,26 +69,49 @@ double angle_among_begins(const Plane_vector& direction, double origin) {
   return angle < origin ? angle + two_pi : angle;
 }
 
+// The angle of the break half a turn from `piece`'s begin: on the side of
+// the begin near it that the star hull decided exactly (its own angle where
+// exactly opposite, else at least an ulp to that side).
+double opposite_angle(const std::vector<Radial_piece>& pieces, const Radial_piece& piece) {
+  const double origin = pieces.front().begin;
+  const double rounded = angle_among_begins(opposite(piece.begin_direction), origin);
+  const Radial_piece::Opposite& near = piece.opposite;
+  if (near.piece == no_piece) return rounded;
+  const double begin = pieces[near.piece].begin;
+  if (near.side == 0) return begin;
+  // (Signed: one of the two can lie at the turn's end, the other at its start.)
+  const double past_begin = std::remainder(rounded - begin, two_pi);
+  if (near.side > 0) return past_begin > 0 ? rounded : std::nextafter(begin, origin + two_pi);
+  if (past_begin < 0) return rounded;
+  // (Before the first begin is the end of the turn.)
+  return near.piece == 0 ? std::nextafter(origin + two_pi, origin) : std::nextafter(begin, origin);
+}
+
 }  // namespace
 
 std::vector<Support_cone> support_cones(const Star_hull& hull) {
   const auto& pieces = hull.pieces;
-  const double origin = pieces.front().begin;
   // The cones' ends: the pieces' begins and their opposites, each with a
   // vector along it and which piece begins there or half a turn away.
+  // And, where the star hull crossed a piece's edge exactly along the
+  // break's direction or the opposite one, that piece and the distance.
+  struct Crossing {
+    std::size_t piece = no_piece;
+    double distance = 0;
+  };
   struct Break {
     double angle;
     Plane_vector direction;
     std::size_t begins = no_edge, opposite_begins = no_edge;
+    Crossing ahead, behind;
   };
   std::vector<Break> breaks;
   breaks.reserve(2 * pieces.size() + 1);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const Radial_piece& p = pieces[k];
-    const Plane_vector away = opposite(p.begin_direction);
-    const double away_angle = p.opposite != no_piece ? pieces[p.opposite].begin : angle_among_begins(away, origin);
-    breaks.push_back({p.begin, p.begin_direction, k, no_edge});
-    breaks.push_back({away_angle, away, no_edge, k});
+    const Crossing exact{p.opposite.holding, p.opposite.distance};
+    breaks.push_back({p.begin, p.begin_direction, k, no_edge, {}, exact});
+    breaks.push_back({opposite_angle(pieces, p), opposite(p.begin_direction), no_edge, k, exact, {}});
   }
   std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
   // (One break per angle, with what begins there either way.)
@@ -104,8 +125,12 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     if (b.begins != no_edge) {
       m.begins = b.begins;
       m.direction = b.direction;
+      m.behind = b.behind;
     }
-    if (b.opposite_begins != no_edge) m.opposite_begins = b.opposite_begins;
+    if (b.opposite_begins != no_edge) {
+      m.opposite_begins = b.opposite_begins;
+      m.ahead = b.ahead;
+    }
   }
   merged.push_back(merged.front());
   merged.back().angle += two_pi;
@@ -114,14 +139,24 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
   // chord there can step.
   const auto steps_both_ways = [](const Break& b) { return b.begins != no_edge && b.opposite_begins != no_edge; };
   const std::size_t count = pieces.size();
+  // The pieces at a cone's two ends follow from the breaks' order: the one
+  // ahead changes where a piece begins, the one behind where a piece begins
+  // half a turn away. (Not from a rounded angle half a turn from the cone's
+  // middle: on a sliver of a cone, that lands past a begin.) Before the
+  // first break, the last of each kind holds.
+  std::size_t ahead_index = no_piece, behind_index = no_piece;
+  for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
+    if (merged[k].begins != no_edge) ahead_index = merged[k].begins;
+    if (merged[k].opposite_begins != no_edge) behind_index = merged[k].opposite_begins;
+  }
   std::vector<Support_cone> cones;
   cones.reserve(merged.size());
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const Break& first = merged[k];
     const Break& last = merged[k + 1];
+    if (first.begins != no_edge) ahead_index = first.begins;
+    if (first.opposite_begins != no_edge) behind_index = first.opposite_begins;
     if (!(last.angle > first.angle)) continue;
-    const double middle = 0.5 * (first.angle + last.angle);
-    const std::size_t ahead_index = interval_at(pieces, middle), behind_index = interval_at(pieces, middle + pi);
     const Radial_piece& ahead = pieces[ahead_index];
     const Radial_piece& behind = pieces[behind_index];
     Support_cone cone;
@@ -134,17 +169,22 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     cone.ahead_normal = {ahead.normal.x, ahead.normal.y};
     cone.behind_normal = {behind.normal.x, behind.normal.y};
     // Where a piece ends at the cone's end, its own distance there (a
-    // vertex's, where one lies there); else the distance along the break.
+    // vertex's, where one lies there); else the distance along the break,
+    // the exact crossing where the star hull made one.
+    const auto crossed = [&](const Crossing& exact, std::size_t piece, const Plane_vector& direction, double angle) {
+      return exact.piece == piece ? exact.distance : end_distance(pieces[piece], direction, angle);
+    };
     cone.ahead_at_begin =
-        first.begins == ahead_index ? ahead.at_begin : end_distance(ahead, first.direction, cone.begin);
-    cone.ahead_at_end =
-        last.begins == (ahead_index + 1) % count ? ahead.at_end : end_distance(ahead, last.direction, cone.end);
+        first.begins == ahead_index ? ahead.at_begin : crossed(first.ahead, ahead_index, first.direction, cone.begin);
+    cone.ahead_at_end = last.begins == (ahead_index + 1) % count
+                            ? ahead.at_end
+                            : crossed(last.ahead, ahead_index, last.direction, cone.end);
     cone.behind_at_begin = first.opposite_begins == behind_index
                                ? behind.at_begin
-                               : end_distance(behind, opposite(first.direction), cone.begin + pi);
+                               : crossed(first.behind, behind_index, opposite(first.direction), cone.begin + pi);
     cone.behind_at_end = last.opposite_begins == (behind_index + 1) % count
                              ? behind.at_end
-                             : end_distance(behind, opposite(last.direction), cone.end + pi);
+                             : crossed(last.behind, behind_index, opposite(last.direction), cone.end + pi);
     cone.farthest = std::max({cone.ahead_at_begin, cone.ahead_at_end, cone.behind_at_begin, cone.behind_at_end});
     if (steps_both_ways(first) && !cones.empty() && cones.back().end == cone.begin)
       if (const auto chord = chord_between(cones.back(), cone)) cones.push_back(*chord);

@@ -341,6 +341,50 @@ TEST_CASE("F_safe where C lies a hair above an edge agrees with the sweep and va
   }
 }
 
+TEST_CASE("F_safe where C lies within rounding of an edge's line: continuous in C, within the part's extent",
+          "[trap][property]") {
+  // (A review's parts.) C within 1e-16 of the size of a triangle's base line, and within 4e-18 of a needle's
+  // (4e9 long): the base's two vertices are all but opposite seen from C. In the triangle, a sliver of a
+  // cone between them (4e-16 wide, narrower than the rounding of its half-turn angles) took the base itself
+  // as its far end, crossed along a direction it runs with: F_safe came out 0.12 of the size too wide, and
+  // moving C inward by 1e-28 of the size moved F_safe by that much. The sliver now lies on the side
+  // the exact predicate gives, with the pieces the breaks' order gives; in the needle that made its end a
+  // crossing of a long side seen edge-on, in doubles 2e-7 too far, beyond the part's front. Its ends are now
+  // crossed exactly. (The sweep, whose outline in doubles has C on the line, does not decide here.)
+  for (const char* file : {"triangle_c_within_rounding_of_base_line.json", "needle_c_within_rounding_of_base_line.json"}) {
+    const Part part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + file);
+    const double slack = 1e-12 * part.diameter();
+    const Safe_function safe(part);
+    const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
+    // C moved inward, toward the area centroid, by 10^-24 .. 10^-36 of the way. (Not more: F_safe changes with
+    // the square root of C's distance from the line, by 1e-10 of the size when that grows by a fifth.)
+    std::vector<Safe_function> moved;
+    for (int digits = 24; digits <= 36; digits += 4) {
+      const Rational t(Rational(1) / Rational("1" + std::string(static_cast<std::size_t>(digits), '0')));
+      const Rational_point& c = part.center_of_mass();
+      const Rational_point& inside = part.area_centroid();
+      Rational_point towards{c.x + t * (inside.x - c.x), c.y + t * (inside.y - c.y)};
+      towards.x.canonicalize();
+      towards.y.canonicalize();
+      moved.emplace_back(Part(part.vertices(), towards));
+    }
+    for (int k = 0; k < 720; ++k) {
+      const double alpha = 0.25 * k + 0.1;
+      const double width = safe(alpha);
+      double front = 0, rear = 0;
+      for (const auto& v : hull) {
+        const double along = std::cos(alpha * degree) * v[0] - std::sin(alpha * degree) * v[1];
+        front = std::max(front, along);
+        rear = std::max(rear, -along);
+      }
+      INFO(file << " at alpha " << std::setprecision(17) << alpha << ": F_safe " << width << ", front " << front
+                << ", rear " << rear);
+      CHECK(width <= std::min(front, rear) + slack);
+      for (const Safe_function& other : moved) CHECK(std::fabs(other(alpha) - width) <= slack);
+    }
+  }
+}
+
 TEST_CASE("a fall names the hull vertex that a pass over the hull finds", "[trap][property]") {
   // Safe_function finds the front or rear hull vertex by binary search on
   // the hull's edge directions; a pass over every vertex (largest x along

@@ -17,6 +17,12 @@ namespace partfeed {
 
 namespace {
 
+// Below these a trap's ranges are narrower than a machined cut holds (about
+// ISO 2768 fine: a few arc minutes, a few hundredths of a millimetre on a
+// part some centimetres across): the report warns.
+constexpr double tight_phi_tolerance_degrees = 0.1;
+constexpr double tight_width_tolerance = 1e-3;  // of the part's diameter
+
 // Decimal places that give a length about `significant` digits relative to
 // the part's size (lengths are in input units, whatever they are).
 int length_digits(const Part& part, int significant) {
@@ -227,6 +233,25 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
     out << "warning: the cut is within " << decimal(std::min(t.phi_degrees, 180 - t.phi_degrees), 3)
         << " degrees of the travel direction, so its opening along the track is " << decimal(t.opening_length() / part.diameter(), 1)
         << " part diameters long; --min-trap-angle keeps phi away from 0 and 180\n";
+  // (A design is returned however narrow its ranges, when it is the one
+  // that feeds; one narrower than a machined cut holds must say so.)
+  const bool tight_phi = !options.gap_only && t.phi_tolerance_degrees() < tight_phi_tolerance_degrees;
+  const bool tight_width = t.width_tolerance() < tight_width_tolerance * part.diameter();
+  if (tight_phi || tight_width) {
+    out << "warning: tight tolerances: the trap feeds only for";
+    if (tight_phi && t.phi_tolerance_degrees() > 0)
+      out << " phi within +-" << decimal(t.phi_tolerance_degrees(), phi_digits) << " degrees";
+    else if (tight_phi)
+      out << " phi = " << decimal(t.phi_degrees, phi_digits) << " (no range the search could prove, to 0.0001 degrees)";
+    if (tight_phi && tight_width) out << " and";
+    const double percent = 100 * t.width_tolerance() / part.diameter();
+    if (tight_width)
+      out << " g within +-" << decimal(t.width_tolerance(), width_digits) << " ("
+          << decimal(percent, tolerance_digits(percent, 1)) << "% of the part's diameter)";
+    out << ", finer than a machined cut can be relied on to hold (0.1 degree, 0.1% of the diameter): the safe "
+           "widths of orientation "
+        << design.preferred << " and another all but tie\n";
+  }
   if (!design.physical_disagreements.empty())
     out << "warning: under the physical rule (center of mass over the track-borne part's hull), "
         << (design.physical_disagreements.size() == 1 ? "orientation " : "orientations ")

@@ -426,6 +426,29 @@ std::string written(const Scratch_folder& folder, const std::string& name, const
 
 }  // namespace
 
+TEST_CASE("a trap whose ranges are narrower than a machined cut holds is reported with a warning", "[cli][trap]") {
+  // (A black-box review's: a near tie was returned with phi +-0.001 degrees and no word.) A quadrilateral
+  // whose top and bottom edges are 1e-4 radians from parallel: its two long stable orientations' safe
+  // widths all but tie at every cut.
+  const Scratch_folder folder;
+  const std::string quadrilateral =
+      written(folder, "near_tie.json", R"({"vertices":[["0","0"],["10","0"],["10","4"],["0","4.001"]]})");
+  const auto text = run_command(GUILLOTINE_TRAP_BINARY, {quadrilateral});
+  CHECK(text.status == 0);
+  CHECK_THAT(text.out, Catch::Matchers::Contains("warning: tight tolerances: the trap feeds only for phi within +-0.00098 "
+                                                 "degrees and g within +-0.00011 (0.00098% of the part's diameter)"));
+  // (Still designed: the JSON gives the ranges, as always.)
+  const auto json = trap_json({quadrilateral});
+  check_designed(json);
+  CHECK(json["trap"]["phi_tolerance_deg"].get<double>() < 0.1);
+  // With --gap, phi is fixed and only g is reported.
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {"--gap", quadrilateral}).out,
+             Catch::Matchers::Contains("warning: tight tolerances: the trap feeds only for g within"));
+  // A design with workable ranges has none.
+  CHECK_THAT(run_command(GUILLOTINE_TRAP_BINARY, {part("seed000_example.json")}).out,
+             !Catch::Matchers::Contains("tight tolerances"));
+}
+
 TEST_CASE("a black-box review's cases: shortfall, angles, tiny and huge parts, limits named by file", "[cli][trap]") {
   const Scratch_folder folder;
   // With no trap, the best cut and shortfall are the least short of every allowed cut's (an independent

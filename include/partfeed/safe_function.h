@@ -11,14 +11,18 @@
 //
 // The combinatorial structure (the star hull's edges, the support cones) is
 // exact; widths are evaluated in doubles on it, to about 1e-12 of the part's
-// size, on long thin parts too: on needles of several shapes 10^2 to 10^10
-// times as long as wide, every width measured lies within the brute-force
-// sweep's bounds (which allow 1e-12 of the size for rounding), and so is
-// every width at 10,176 orientations of gears whose radial edges lie
-// exactly opposite. Less closely where C lies within about 1e-15 of the
-// size of an edge's line (up to 0.012 of the size too wide). Trap design
-// refuses parts beyond 10^6 times as long as wide, whose orientations its
-// 1e-6 of the diameter for ties cannot tell apart.
+// size, on long thin and near-degenerate parts too. Of 135,392 widths of 17
+// families of a review's parts (needles of several shapes 10^2 to 10^10
+// times as long as wide, gears whose radial edges lie exactly opposite,
+// parts whose C lies 10^-3 to 10^-17 of their size from an edge's line,
+// stars, combs, ellipses, symmetric parts), all but 10 lie within the
+// brute-force sweep's bounds (which allow 1e-12 of the size for rounding).
+// One comb is 7.8e-10 of its size above; the other 9 lie where C is within
+// 4e-17 of the size of an edge's line, where the sweep's own outline in
+// doubles has C on that line: F_safe, continuous in C there, is up to 3e-9
+// above it, as its square-root growth with C's distance from the line
+// predicts. Trap design refuses parts beyond 10^6 times as long as wide,
+// whose orientations its 1e-6 of the diameter for ties cannot tell apart.
 
 #include <array>
 #include <cstddef>

@@ -124,12 +124,14 @@ Star_hull build_star_hull(const Part& part) {
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::size_t> event_of(n, none);
   std::vector<exact::Vector> event_vector;
+  std::vector<std::size_t> event_vertex;  // a vertex in that direction
   std::vector<double> event_angle;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
     if (event_vector.empty() || direction[order[k - 1]] != direction[i]) {
       event_vector.push_back(from_c[i]);
       event_angle.push_back(approximate_angle[i]);
+      event_vertex.push_back(i);
     }
     event_of[i] = event_vector.size() - 1;
   }
@@ -240,9 +242,24 @@ Star_hull build_star_hull(const Part& part) {
     hull.pieces.pop_back();
     begin_event.pop_back();
   }
+  // (In plain rationals, not the lazy kernel: on centrally symmetric parts
+  // every begin has one exactly opposite, where the lazy kernel's filter
+  // fails and its exact evaluation made the build of a 10^5-vertex ellipse
+  // four times as slow.)
+  const Rational_point& center = part.center_of_mass();
+  std::vector<std::optional<Rational_point>> begin_from_c(hull.pieces.size());  // made once, where needed
+  const auto begin_vector = [&](std::size_t k) -> const Rational_point& {
+    if (!begin_from_c[k]) {
+      const Rational_point& v = vertices[event_vertex[begin_event[k]]];
+      begin_from_c[k] = Rational_point{v.x - center.x, v.y - center.y};
+    }
+    return *begin_from_c[k];
+  };
   link_opposite_begins(hull, [&](std::size_t a, std::size_t b) {
-    const exact::Vector away = -event_vector[begin_event[a]];
-    return static_cast<int>(CGAL::orientation(event_vector[begin_event[b]], away));
+    const Rational_point& u = begin_vector(a);
+    const Rational_point& w = begin_vector(b);
+    // The side of -u from w: the sign of -cross(w, u).
+    return sgn(w.y * u.x - w.x * u.y);
   });
   const std::size_t count = hull.pieces.size();
   for (std::size_t k = 0; k < count; ++k) {

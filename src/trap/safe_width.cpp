@@ -535,7 +535,6 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
   std::vector<std::size_t>& growing = workspace.growing;
   growing.clear();
 
-  // h(x) on the current interval, and which cone gives it.
   // At a candidate x found in closed form, the reach there of the curves
   // that define it, known in closed form too: where a curve falls steeply
   // from its low end (C very near an edge's line), x rounds onto that end or
@@ -636,12 +635,13 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
       for (std::size_t b = a + 1; b < growing.size(); ++b) {
         const Curve& d = curves[growing[b]];
         if (c.p == d.p) continue;
-        const double crossing = std::clamp((c.k - d.k) / (c.p - d.p), lower, upper);
+        const double crossing = (c.k - d.k) / (c.p - d.p);
         // (Both reach as far there: the reach of the one that falls less
         // steeply, whose formula rounds less, |dR/dx| = k (R / x)^2.)
-        const double from_c = c.ahead_at(crossing), from_d = d.ahead_at(crossing);
+        const double at = std::clamp(crossing, lower, upper);
+        const double from_c = c.ahead_at(at), from_d = d.ahead_at(at);
         const bool c_steeper = c.k * from_c * from_c > d.k * from_d * from_d;
-        offer_inside((c.k - d.k) / (c.p - d.p), c.cone, {g, growing[b], c_steeper ? from_d : from_c});
+        offer_inside(crossing, c.cone, {g, growing[b], c_steeper ? from_d : from_c});
       }
     }
   }

@@ -17,12 +17,12 @@
 // parts whose C lies 10^-3 to 10^-17 of their size from an edge's line,
 // stars, combs, ellipses, symmetric parts), all but 10 lie within the
 // brute-force sweep's bounds (which allow 1e-12 of the size for rounding).
-// One comb is 7.8e-10 of its size above; the other 9 lie where C is within
-// 4e-17 of the size of an edge's line, where the sweep's own outline in
-// doubles has C on that line: F_safe, continuous in C there, is up to 3e-9
-// above it, as its square-root growth with C's distance from the line
-// predicts. Trap design refuses parts beyond 10^6 times as long as wide,
-// whose orientations its 1e-6 of the diameter for ties cannot tell apart.
+// Those 10 lie where C is within 4e-17 of the size of an edge's line, where
+// the sweep's own outline in doubles has C on that line: F_safe, continuous
+// in C there, is up to 3e-9 of the size above it, as its square-root growth
+// with C's distance from the line predicts. Trap design refuses parts
+// beyond 10^6 times as long as wide, whose orientations its 1e-6 of the
+// diameter for ties cannot tell apart.
 
 #include <array>
 #include <cstddef>

@@ -117,10 +117,12 @@ struct Trap_design {
 // orientations from the most probable down and returns the first fed, else
 // the most probable one's no_trap result. Precondition: `safe` and `push` were
 // built from `part`. Throws Invalid_option for bad options (see validate),
-// Limit_exceeded for a part more than 10^6 times as long as it is wide, or
-// reaching beyond 1e150 or within 1e-140 from its center of mass (its
-// safe widths are beyond double precision; checked only once a search is
-// needed), and std::logic_error if the independent check rejects every
+// Limit_exceeded for a part more than 10^6 times as long as it is wide,
+// reaching beyond 1e150 or within 1e-140 from its center of mass, or whose
+// center of mass lies within 1e-12 of its diameter of a hull edge (its
+// safe widths are beyond double precision, or the check's outline in
+// doubles cannot tell on which side of the edge C lies; checked only once a
+// search is needed), and std::logic_error if the independent check rejects every
 // candidate design (a bug in one of the two models).
 //
 // Completeness: the search proves, from F_safe's Lipschitz bound and its

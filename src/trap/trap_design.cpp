@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -43,6 +44,9 @@ constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve
 // with room for the search's and the check's tolerances.
 constexpr double max_aspect_ratio = 1e6;
+// The center of mass at least this far (of the diameter) inside every hull
+// edge: the check's outline in doubles keeps it on the inner side.
+constexpr double min_center_depth = 1e-12;
 // The part's reach from C, in its input units: beyond these, products of two
 // lengths (cross products in the brute-force check) leave the range where
 // doubles keep their precision.
@@ -374,6 +378,36 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
   throw Limit_exceeded(out.str());
 }
 
+// Nor can the brute-force check, whose outline is in doubles, tell on which
+// side of a hull edge's line C lies when C lies within rounding of it (such
+// a part all but balances on that edge's end): it rejected every design of
+// a comb with C 7e-18 of its size inside its hull, an internal error. The
+// depth is taken in doubles about C (`hull`), and exactly where that is
+// within its rounding of the limit.
+void check_center_depth(const Part& part, const std::vector<std::array<double, 2>>& hull) {
+  const double least = min_center_depth * part.diameter();
+  const std::size_t h = hull.size();
+  for (std::size_t i = 0; i < h; ++i) {
+    const auto& a = hull[i];
+    const auto& b = hull[(i + 1) % h];
+    const double ex = b[0] - a[0], ey = b[1] - a[1], length = std::hypot(ex, ey);
+    const double rounding = 64 * std::numeric_limits<double>::epsilon() * std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
+    if (std::fabs(ey * a[0] - ex * a[1]) / length > least + rounding) continue;
+    const Rational_point& p = part.hull()[i];
+    const Rational_point& q = part.hull()[(i + 1) % h];
+    const Rational_point& c = part.center_of_mass();
+    const Rational cross = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
+    const double depth = std::fabs(cross.get_d()) / length;
+    if (depth >= least) continue;
+    std::ostringstream out;
+    out << "the center of mass lies " << depth / part.diameter() << " of the part's diameter inside the convex "
+        << "hull's edge from (" << p.x.get_str() << ", " << p.y.get_str() << ") to (" << q.x.get_str() << ", "
+        << q.y.get_str() << "); guillotine-trap design evaluates safe widths in double precision, and its "
+        << "brute-force check needs it at least " << min_center_depth << " of the diameter inside every hull edge";
+    throw Limit_exceeded(out.str());
+  }
+}
+
 // The shifts s = 90 - phi that the options allow: [low, high], and the
 // closed range [lowest, highest] the searches may use (phi = 0 and 180 are
 // not cuts, so with open ends they stop 1e-6 degrees short, which the
@@ -513,6 +547,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   if (no_trap_exactly(push, p, design)) return design;
   const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
   check_proportions(part, hull);
+  check_center_depth(part, hull);
 
   const Allowed_shifts allowed(options);
   double radius = 0;

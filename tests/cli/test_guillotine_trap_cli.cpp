@@ -426,6 +426,24 @@ std::string written(const Scratch_folder& folder, const std::string& name, const
 
 }  // namespace
 
+TEST_CASE("a center of mass within rounding of a hull edge is refused, naming the edge", "[cli][trap]") {
+  // (Fuzzing from the test data: a comb with C 1.3e-18 of its size inside its hull stopped with an internal
+  // error, its brute-force check, whose outline is in doubles, rejecting every design.) A triangle with C
+  // 10^-20 above its base: exit 2, the edge named, no output. 10^-9 above it: designed.
+  const Scratch_folder folder;
+  const auto triangle = [&](const char* name, const char* height) {
+    return written(folder, name,
+                   std::string(R"({"vertices":[["0","0"],["5/2","0"],["6/5","1"]],"center_of_mass":["7/10",")") +
+                       height + "\"]}");
+  };
+  const auto refused = run_command(GUILLOTINE_TRAP_BINARY, {triangle("hair.json", "1e-20")});
+  CHECK(refused.status == 2);
+  CHECK(refused.out.empty());
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("hair.json: the center of mass lies"));
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("inside the convex hull's edge from (0, 0) to (5/2, 0)"));
+  check_designed(trap_json({triangle("inside.json", "1e-9")}));
+}
+
 TEST_CASE("a trap whose ranges are narrower than a machined cut holds is reported with a warning", "[cli][trap]") {
   // (A black-box review's: a near tie was returned with phi +-0.001 degrees and no word.) A quadrilateral
   // whose top and bottom edges are 1e-4 radians from parallel: its two long stable orientations' safe

@@ -19,7 +19,8 @@ void add_part_options(CLI::App& app, Part_options& options) {
   app.add_option(files_option, options.files, "Part files (JSON or WKT); several give one result per part, in order")
       ->required();
   app.add_flag(analyze_option, options.analyze,
-               "Print the part analysis (hull, stable orientations, symmetry) instead of a design");
+               "Print the part analysis (hull, stable orientations, symmetry) instead of a design; takes no "
+               "design option");
   app.add_option(symmetry_option, options.symmetry_tolerance,
                  "Degrees within which the push function counts as symmetric (default 0.01)")
       ->check(CLI::Range(0.0, 0.999));

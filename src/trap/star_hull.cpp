@@ -130,7 +130,10 @@ Star_hull build_star_hull(const Part& part) {
     const std::size_t i = order[k];
     if (event_vector.empty() || direction[order[k - 1]] != direction[i]) {
       event_vector.push_back(from_c[i]);
-      event_angle.push_back(approximate_angle[i]);
+      // (Never below the previous one: the pieces' begins ascend as their
+      // exact directions do, to ties where rounding would invert them.)
+      event_angle.push_back(event_angle.empty() ? approximate_angle[i]
+                                                : std::max(approximate_angle[i], event_angle.back()));
       event_vertex.push_back(i);
     }
     event_of[i] = event_vector.size() - 1;
@@ -261,16 +264,32 @@ Star_hull build_star_hull(const Part& part) {
     // The side of -u from w: the sign of -cross(w, u).
     return sgn(w.y * u.x - w.x * u.y);
   });
+  // The crossings there, in doubles where the ray meets the edge at a
+  // healthy angle (as on a centrally symmetric part with C a hair off its
+  // centre, where every begin has one all but opposite: the exact crossings
+  // made the build of a 10^5-vertex ellipse 2.3 s instead of 0.3), exactly,
+  // in plain rationals, where it is almost edge-on.
+  constexpr double edge_on = 1e-3;  // the sine of the angle between ray and edge
   const std::size_t count = hull.pieces.size();
   for (std::size_t k = 0; k < count; ++k) {
     Radial_piece::Opposite& near = hull.pieces[k].opposite;
     if (near.piece == no_piece || near.side == 0) continue;
     near.holding = near.side > 0 ? near.piece : (near.piece + count - 1) % count;
-    const std::size_t edge = hull.pieces[near.holding].edge;
-    if (edge == none) continue;  // (distance 0: C itself)
-    const exact::Vector away = -event_vector[begin_event[k]];
-    const Plane_vector along = approximate(away);
-    near.distance = to_close_double(ray_parameter(from_c[edge], edge_from(edge), away)) * std::hypot(along.x, along.y);
+    const Radial_piece& holding = hull.pieces[near.holding];
+    if (holding.edge == none) continue;  // (distance 0: C itself)
+    const Plane_vector along{-hull.pieces[k].begin_direction.x, -hull.pieces[k].begin_direction.y};
+    const double length = std::hypot(along.x, along.y);
+    if ((along.x * holding.normal.x + along.y * holding.normal.y) / length > edge_on) {
+      near.distance = radial_distance(holding, along);
+      continue;
+    }
+    const Rational_point& u = begin_vector(k);
+    const Rational_point& a = vertices[holding.edge];
+    const Rational_point& b = vertices[(holding.edge + 1) % n];
+    // C + t (-u) on the line through a and b: t = det(a - C, b - a) / det(-u, b - a).
+    const Rational ex = b.x - a.x, ey = b.y - a.y;
+    const Rational t = ((a.x - center.x) * ey - (a.y - center.y) * ex) / (u.y * ex - u.x * ey);
+    near.distance = t.get_d() * length;
   }
 
   return hull;

@@ -112,8 +112,14 @@ std::vector<Support_cone> support_cones(const Star_hull& hull) {
     breaks.push_back({p.begin, p.begin_direction, k, no_edge, {}, exact});
     breaks.push_back({opposite_angle(pieces, p), opposite(p.begin_direction), no_edge, k, exact, {}});
   }
-  std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
-  // (One break per angle, with what begins there either way.)
+  // (Stable: breaks of one kind at one angle stay in the pieces' order.)
+  std::stable_sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.angle < b.angle; });
+  // One break per angle, with what begins there either way. Where pieces
+  // begin at one rounded angle (directions from C within rounding of each
+  // other), the last of them in the pieces' order holds beyond it (the
+  // others are narrower than rounding, and their chords are lost, as they
+  // were when cones took their pieces from the middle's angle); so does the
+  // last of the pieces that begin half a turn away.
   std::vector<Break> merged;
   for (const Break& b : breaks) {
     if (merged.empty() || merged.back().angle != b.angle) {

@@ -266,7 +266,11 @@ TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within
   // cone: 0.32 of the size too narrow. And another such gear, whose opposite vertices, of different
   // lengths, round to angles an ulp from opposite: its breaks stayed two, and F_safe came out up to 0.18
   // of the size too narrow. (Where C lies on an edge's line to rounding, so does it in the sweep's outline
-  // in doubles: there the bounds hold to 1e-9 of the size.)
+  // in doubles: there the bounds hold to 1e-9 of the size.) And two parts of a later review whose pieces
+  // begin at one rounded angle: a star with an edge pointing at C (a vertex 1e-20 off the ray), and a gear
+  // with C 1e-15 off its centre. When the cones took their pieces from the breaks' order, a piece narrower
+  // than rounding held over a cone 45 degrees wide: F_safe came out up to 0.33 of the size too narrow.
+  // (The wider piece, last in the pieces' order, holds.)
   struct Case {
     const char* file;
     double slack;  // of the size
@@ -274,7 +278,8 @@ TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within
   for (const Case& c : {Case{"triangle_c_on_edge_line.json", 1e-9}, Case{"comb_c_on_hull_edge_line.json", 1e-9},
                         Case{"needle_c_near_edge.json", 1e-12}, Case{"needle_centrally_symmetric.json", 1e-12},
                         Case{"gear_opposite_radial_edges.json", 1e-12},
-                        Case{"gear_rounded_opposite_breaks.json", 1e-12}}) {
+                        Case{"gear_rounded_opposite_breaks.json", 1e-12},
+                        Case{"star_edge_pointing_at_c.json", 1e-12}, Case{"gear_c_off_centre.json", 1e-12}}) {
     const Part part = load_part(std::string(PARTFEED_TEST_DATA_DIR) + "/trap/" + c.file);
     const Safe_function safe(part);
     const trap_check::Outline sweep = sweep_outline(part);

@@ -49,10 +49,11 @@ struct Radial_piece {
   //   all but opposite, and the sliver of a cone between them must lie on
   //   the right side (its chords run along the edge, from end to end).
   // Where the half turn is not exactly that begin, the piece it lies in and
-  // the distance from C along it to that piece's edge, exact, then rounded:
-  // the edge is seen almost edge-on there (the two vertices all but opposite
-  // from C), so the crossing in doubles would be badly conditioned (it was
-  // 2e-7 too far on a needle 4e9 long, beyond the part's own front).
+  // the distance from C along it to that piece's edge: exact, then rounded,
+  // where the ray meets the edge almost edge-on (the two vertices all but
+  // opposite from C, on a needle), as the crossing in doubles is then badly
+  // conditioned (it was 2e-7 too far on a needle 4e9 long, beyond the
+  // part's own front); else in doubles.
   struct Opposite {
     std::size_t piece = no_piece;
     int side = 0;  // -1 clockwise of its begin, 0 on it, +1 counter-clockwise

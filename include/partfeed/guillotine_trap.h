@@ -119,10 +119,11 @@ struct Trap_design {
 // built from `part`. Throws Invalid_option for bad options (see validate),
 // Limit_exceeded for a part more than 10^6 times as long as it is wide,
 // reaching beyond 1e150 or within 1e-140 from its center of mass, or whose
-// center of mass lies within 1e-12 of its diameter of a hull edge (its
-// safe widths are beyond double precision, or the check's outline in
-// doubles cannot tell on which side of the edge C lies; checked only once a
-// search is needed), and std::logic_error if the independent check rejects every
+// center of mass lies off an edge's line (of the outline or its hull) by
+// less than 1e-12 of its diameter (its safe widths are beyond double
+// precision, or the check's outline in doubles cannot tell on which side of
+// the line C lies; checked only once a search is needed), and
+// std::logic_error if the independent check rejects every
 // candidate design (a bug in one of the two models).
 //
 // Completeness: the search proves, from F_safe's Lipschitz bound and its

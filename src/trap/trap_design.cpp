@@ -44,9 +44,9 @@ constexpr int refinement_candidates = 4;
 // Longest part, relative to its width, whose safe widths doubles resolve
 // with room for the search's and the check's tolerances.
 constexpr double max_aspect_ratio = 1e6;
-// The center of mass at least this far (of the diameter) inside every hull
-// edge: the check's outline in doubles keeps it on the inner side.
-constexpr double min_center_depth = 1e-12;
+// The center of mass on an edge's line or at least this far (of the
+// diameter) from it: the check's outline in doubles keeps it on its side.
+constexpr double min_line_distance = 1e-12;
 // The part's reach from C, in its input units: beyond these, products of two
 // lengths (cross products in the brute-force check) leave the range where
 // doubles keep their precision.
@@ -379,33 +379,51 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
 }
 
 // Nor can the brute-force check, whose outline is in doubles, tell on which
-// side of a hull edge's line C lies when C lies within rounding of it (such
-// a part all but balances on that edge's end): it rejected every design of
-// a comb with C 7e-18 of its size inside its hull, an internal error. The
-// depth is taken in doubles about C (`hull`), and exactly where that is
-// within its rounding of the limit.
-void check_center_depth(const Part& part, const std::vector<std::array<double, 2>>& hull) {
-  const double least = min_center_depth * part.diameter();
-  const std::size_t h = hull.size();
-  for (std::size_t i = 0; i < h; ++i) {
-    const auto& a = hull[i];
-    const auto& b = hull[(i + 1) % h];
+// side of an edge's line C lies when C lies within rounding of it but not on
+// it: it rejected every design of a comb with C 1.3e-18 of its size inside
+// its hull (such a part all but balances on that hull edge's end), and of a
+// gear with C 1e-17 off its radial edges' lines, an internal error; and
+// there F_safe grows with the square root of that distance. The distance is
+// taken in doubles about C (`points`, the same points as `exact`, closed
+// into a ring of edges), and exactly where that is within its rounding of
+// the limit. `edge_name(i)` names the edge from point i to the next.
+template <class Edge_name>
+void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& exact,
+                          const std::vector<std::array<double, 2>>& points, const Edge_name& edge_name) {
+  const double least = min_line_distance * part.diameter();
+  const Rational_point& c = part.center_of_mass();
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = points[i];
+    const auto& b = points[(i + 1) % n];
     const double ex = b[0] - a[0], ey = b[1] - a[1], length = std::hypot(ex, ey);
-    const double rounding = 64 * std::numeric_limits<double>::epsilon() * std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
+    const double rounding =
+        64 * std::numeric_limits<double>::epsilon() * std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
     if (std::fabs(ey * a[0] - ex * a[1]) / length > least + rounding) continue;
-    const Rational_point& p = part.hull()[i];
-    const Rational_point& q = part.hull()[(i + 1) % h];
-    const Rational_point& c = part.center_of_mass();
+    const Rational_point& p = exact[i];
+    const Rational_point& q = exact[(i + 1) % n];
     const Rational cross = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
-    const double depth = std::fabs(cross.get_d()) / length;
-    if (depth >= least) continue;
+    const double distance = std::fabs(cross.get_d()) / length;
+    if (sgn(cross) == 0 || distance >= least) continue;
     std::ostringstream out;
-    out << "the center of mass lies " << depth / part.diameter() << " of the part's diameter inside the convex "
-        << "hull's edge from (" << p.x.get_str() << ", " << p.y.get_str() << ") to (" << q.x.get_str() << ", "
+    out << "the center of mass lies " << distance / part.diameter() << " of the part's diameter from the line of "
+        << edge_name(i) << " (" << p.x.get_str() << ", " << p.y.get_str() << ") to (" << q.x.get_str() << ", "
         << q.y.get_str() << "); guillotine-trap design evaluates safe widths in double precision, and its "
-        << "brute-force check needs it at least " << min_center_depth << " of the diameter inside every hull edge";
+        << "brute-force check needs the center of mass on an edge's line or at least " << min_line_distance
+        << " of the diameter from it";
     throw Limit_exceeded(out.str());
   }
+}
+
+void check_center_clear(const Part& part, const std::vector<std::array<double, 2>>& hull) {
+  check_clear_of_lines(part, part.hull(), hull, [](std::size_t) { return std::string("the convex hull's edge from"); });
+  const std::vector<std::size_t>& input = part.input_indices();
+  const std::size_t n = input.size();
+  check_clear_of_lines(part, part.vertices(), trap_detail::about_center_of_mass(part, part.vertices()),
+                       [&](std::size_t i) {
+                         return "edge " + std::to_string(input[i]) + "-" + std::to_string(input[(i + 1) % n]) +
+                                " from";
+                       });
 }
 
 // The shifts s = 90 - phi that the options allow: [low, high], and the
@@ -547,7 +565,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   if (no_trap_exactly(push, p, design)) return design;
   const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
   check_proportions(part, hull);
-  check_center_depth(part, hull);
+  check_center_clear(part, hull);
 
   const Allowed_shifts allowed(options);
   double radius = 0;

@@ -426,7 +426,7 @@ std::string written(const Scratch_folder& folder, const std::string& name, const
 
 }  // namespace
 
-TEST_CASE("a center of mass within rounding of a hull edge is refused, naming the edge", "[cli][trap]") {
+TEST_CASE("a center of mass within rounding of an edge's line is refused, naming the edge", "[cli][trap]") {
   // (Fuzzing from the test data: a comb with C 1.3e-18 of its size inside its hull stopped with an internal
   // error, its brute-force check, whose outline is in doubles, rejecting every design.) A triangle with C
   // 10^-20 above its base: exit 2, the edge named, no output. 10^-9 above it: designed.
@@ -440,8 +440,19 @@ TEST_CASE("a center of mass within rounding of a hull edge is refused, naming th
   CHECK(refused.status == 2);
   CHECK(refused.out.empty());
   CHECK_THAT(refused.err, Catch::Matchers::Contains("hair.json: the center of mass lies"));
-  CHECK_THAT(refused.err, Catch::Matchers::Contains("inside the convex hull's edge from (0, 0) to (5/2, 0)"));
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("from the line of the convex hull's edge from (0, 0) to (5/2, 0)"));
   check_designed(trap_json({triangle("inside.json", "1e-9")}));
+  // (Fuzzing: a gear with C 1.9e-18 of its size off a radial edge's line, the same internal error.) Any edge's
+  // line: a notch's floor on y = 1, C 10^-20 above it, refused; C on it, designed.
+  const auto notched = [&](const char* name, const char* y) {
+    return written(folder, name,
+                   std::string(R"({"vertices":[[0,0],[5,0],[4,4],[3,4],[3,1],[2,1],[2,4],[0,3]],"center_of_mass":["1",")") +
+                       y + "\"]}");
+  };
+  const auto off_line = run_command(GUILLOTINE_TRAP_BINARY, {notched("notch_hair.json", "1.00000000000000000001")});
+  CHECK(off_line.status == 2);
+  CHECK_THAT(off_line.err, Catch::Matchers::Contains("from the line of edge 4-5 from (3, 1) to (2, 1)"));
+  check_designed(trap_json({notched("notch_on_line.json", "1")}));
 }
 
 TEST_CASE("a trap whose ranges are narrower than a machined cut holds is reported with a warning", "[cli][trap]") {

@@ -2,7 +2,8 @@
 # Builds the libFuzzer harnesses (fuzz/) with clang in build-fuzz, replays
 # every file in tests/data/fuzz_regressions/ through each harness, then fuzzes
 # each harness for FUZZ_SECONDS (default 60) from a seed corpus made in a
-# temporary directory from data/parts/ and tests/data/{io,bad}/. A crash,
+# temporary directory from data/parts/ and tests/data/{io,bad,trap}/ (the
+# trap data: near-degenerate parts, where fuzzing has found most). A crash,
 # sanitizer report, timeout or out-of-memory input found while fuzzing is
 # copied to tests/data/fuzz_regressions/<harness>-<hash> and the script exits
 # non-zero. See fuzz/README.md.
@@ -72,7 +73,7 @@ fi
 if [[ $mode != regress ]]; then
   seeds=$tmp/seeds
   mkdir -p "$seeds"
-  for dir in data/parts tests/data/io tests/data/bad; do
+  for dir in data/parts tests/data/io tests/data/bad tests/data/trap; do
     [[ -d $root/$dir ]] || continue
     for file in "$root/$dir"/*; do
       [[ -f $file ]] || continue

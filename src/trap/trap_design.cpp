@@ -384,24 +384,29 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
 // its hull (such a part all but balances on that hull edge's end), and of a
 // gear with C 1e-17 off its radial edges' lines, an internal error; and
 // there F_safe grows with the square root of that distance. The distance is
-// taken in doubles about C (`points`, the same points as `exact`, closed
-// into a ring of edges), and exactly where that is within its rounding of
-// the limit. `edge_name(i)` names the edge from point i to the next.
+// taken from the coordinates rounded once (the exact differences from C, as
+// the check takes them, cost 10% of a design at 10^5 vertices), and exactly
+// where that is within its rounding of the limit. `points` close into a
+// ring of edges; `edge_name(i)` names the edge from point i to the next.
 template <class Edge_name>
-void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& exact,
-                          const std::vector<std::array<double, 2>>& points, const Edge_name& edge_name) {
+void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& points, const Edge_name& edge_name) {
   const double least = min_line_distance * part.diameter();
   const Rational_point& c = part.center_of_mass();
+  const double cx = c.x.get_d(), cy = c.y.get_d();
   const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = points[i];
-    const auto& b = points[(i + 1) % n];
-    const double ex = b[0] - a[0], ey = b[1] - a[1], length = std::hypot(ex, ey);
+    const Rational_point& p = points[i];
+    const Rational_point& q = points[(i + 1) % n];
+    const double px = p.x.get_d(), py = p.y.get_d(), qx = q.x.get_d(), qy = q.y.get_d();
+    const double ax = px - cx, ay = py - cy, ex = qx - px, ey = qy - py, length = std::hypot(ex, ey);
+    // (Each rounding moves a point by a few units in the last place of the
+    // largest coordinate; the distance by that, and by that over the edge's
+    // length times C's distance from its end.)
+    const double largest = std::max({std::fabs(px), std::fabs(py), std::fabs(qx), std::fabs(qy), std::fabs(cx),
+                                     std::fabs(cy)});
     const double rounding =
-        64 * std::numeric_limits<double>::epsilon() * std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
-    if (std::fabs(ey * a[0] - ex * a[1]) / length > least + rounding) continue;
-    const Rational_point& p = exact[i];
-    const Rational_point& q = exact[(i + 1) % n];
+        16 * std::numeric_limits<double>::epsilon() * largest * (1 + std::hypot(ax, ay) / length);
+    if (std::fabs(ey * ax - ex * ay) / length > least + rounding) continue;
     const Rational cross = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
     const double distance = std::fabs(cross.get_d()) / length;
     if (sgn(cross) == 0 || distance >= least) continue;
@@ -415,15 +420,13 @@ void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& e
   }
 }
 
-void check_center_clear(const Part& part, const std::vector<std::array<double, 2>>& hull) {
-  check_clear_of_lines(part, part.hull(), hull, [](std::size_t) { return std::string("the convex hull's edge from"); });
+void check_center_clear(const Part& part) {
+  check_clear_of_lines(part, part.hull(), [](std::size_t) { return std::string("the convex hull's edge from"); });
   const std::vector<std::size_t>& input = part.input_indices();
   const std::size_t n = input.size();
-  check_clear_of_lines(part, part.vertices(), trap_detail::about_center_of_mass(part, part.vertices()),
-                       [&](std::size_t i) {
-                         return "edge " + std::to_string(input[i]) + "-" + std::to_string(input[(i + 1) % n]) +
-                                " from";
-                       });
+  check_clear_of_lines(part, part.vertices(), [&](std::size_t i) {
+    return "edge " + std::to_string(input[i]) + "-" + std::to_string(input[(i + 1) % n]) + " from";
+  });
 }
 
 // The shifts s = 90 - phi that the options allow: [low, high], and the
@@ -565,7 +568,7 @@ Trap_design design_for(const Part& part, const Push_function& push, const Safe_f
   if (no_trap_exactly(push, p, design)) return design;
   const std::vector<std::array<double, 2>> hull = trap_detail::about_center_of_mass(part, part.hull());
   check_proportions(part, hull);
-  check_center_clear(part, hull);
+  check_center_clear(part);
 
   const Allowed_shifts allowed(options);
   double radius = 0;

@@ -619,9 +619,9 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
     // (one an ulp below the low end of a curve that falls steeply from it
     // was the curve's least length).
     const double rounding = 4 * std::numeric_limits<double>::epsilon() * upper;
+    auto near_inside = [&](double x) { return x >= lower - rounding && x <= upper + rounding; };
     auto offer_inside = [&](double x, std::size_t behind_cone, const Known_reach& known) {
-      if (x >= lower - rounding && x <= upper + rounding)
-        offer_at(std::clamp(x, lower, upper), behind_cone, known);
+      if (near_inside(x)) offer_at(std::clamp(x, lower, upper), behind_cone, known);
     };
     for (std::size_t a = 0; a < growing.size(); ++a) {
       const std::size_t g = growing[a];
@@ -636,6 +636,7 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
         const Curve& d = curves[growing[b]];
         if (c.p == d.p) continue;
         const double crossing = (c.k - d.k) / (c.p - d.p);
+        if (!near_inside(crossing)) continue;
         // (Both reach as far there: the reach of the one that falls less
         // steeply, whose formula rounds less, |dR/dx| = k (R / x)^2.)
         const double at = std::clamp(crossing, lower, upper);

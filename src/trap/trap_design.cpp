@@ -407,8 +407,11 @@ void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& p
     const double rounding =
         16 * std::numeric_limits<double>::epsilon() * largest * (1 + std::hypot(ax, ay) / length);
     if (std::fabs(ey * ax - ex * ay) / length > least + rounding) continue;
-    const Rational cross = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
-    const double distance = std::fabs(cross.get_d()) / length;
+    // (From the exact differences: a part far from the origin can have
+    // coordinates beyond a double's range, never lengths: require_reach.)
+    const Rational edge_x = q.x - p.x, edge_y = q.y - p.y;
+    const Rational cross = edge_x * (c.y - p.y) - edge_y * (c.x - p.x);
+    const double distance = std::fabs(cross.get_d()) / std::hypot(edge_x.get_d(), edge_y.get_d());
     if (sgn(cross) == 0 || distance >= least) continue;
     std::ostringstream out;
     out << "the center of mass lies " << distance / part.diameter() << " of the part's diameter from the line of "

@@ -453,6 +453,14 @@ TEST_CASE("a center of mass within rounding of an edge's line is refused, naming
   CHECK(off_line.status == 2);
   CHECK_THAT(off_line.err, Catch::Matchers::Contains("from the line of edge 4-5 from (3, 1) to (2, 1)"));
   check_designed(trap_json({notched("notch_on_line.json", "1")}));
+  // The same notched part 10^320 from the origin, beyond a double's range: its distances come from exact
+  // differences, so it is designed, not refused.
+  const auto far = [](int v) { return "\"1" + std::string(319, '0') + std::to_string(v) + "\""; };
+  std::string outline;
+  for (const auto& [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {5, 0}, {4, 4}, {3, 4}, {3, 1}, {2, 1}, {2, 4}, {0, 3}})
+    outline += (outline.empty() ? "[" : ",[") + far(x) + "," + far(y) + "]";
+  check_designed(trap_json(
+      {written(folder, "far.json", R"({"vertices":[)" + outline + R"(],"center_of_mass":[)" + far(1) + "," + far(1) + "]}")}));
 }
 
 TEST_CASE("a trap whose ranges are narrower than a machined cut holds is reported with a warning", "[cli][trap]") {

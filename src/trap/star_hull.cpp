@@ -60,24 +60,65 @@ exact::FT ray_parameter(const exact::Vector& a_from_c, const exact::Vector& edge
   return CGAL::determinant(a_from_c, edge) / CGAL::determinant(d, edge);
 }
 
-// Sets each piece's `opposite`: the piece whose begin lies nearest half a
-// turn from its own, where that is within rounding, and the side, as
-// `side_of_opposite(a, b)` decides exactly for pieces a and b (the side of
-// a's begin turned half a turn, against b's begin). Only begins within
-// rounding are tested (a neighbour's either side of the rounded opposite
-// angle), so the exact test runs on symmetric and near-degenerate parts only.
-template <class Side_of_opposite>
-void link_opposite_begins(Star_hull& hull, const Side_of_opposite& side_of_opposite) {
+// Sets each piece's `opposite` (see Radial_piece): the piece whose begin
+// lies nearest half a turn from its own, where that is within rounding, the
+// side, and the crossing there. `begin_vertex[k]` is a vertex in the
+// direction of piece k's begin. Only begins within rounding are tested (a
+// neighbour's either side of the rounded opposite angle), so the exact test
+// runs on symmetric and near-degenerate parts only; in plain rationals, not
+// the lazy kernel: on centrally symmetric parts every begin has one exactly
+// opposite, where the lazy kernel's filter fails and its exact evaluation
+// made the build of a 10^5-vertex ellipse four times as slow.
+void link_opposite_begins(Star_hull& hull, const std::vector<Rational_point>& vertices, const Rational_point& center,
+                          const std::vector<std::size_t>& begin_vertex) {
   auto& pieces = hull.pieces;
-  if (pieces.size() < 2) return;
+  const std::size_t count = pieces.size(), n = vertices.size();
+  if (count < 2) return;
+  std::vector<std::optional<Rational_point>> from_c(count);  // begins' vectors from C, made once, where needed
+  const auto begin_vector = [&](std::size_t k) -> const Rational_point& {
+    if (!from_c[k]) {
+      const Rational_point& v = vertices[begin_vertex[k]];
+      from_c[k] = Rational_point{v.x - center.x, v.y - center.y};
+    }
+    return *from_c[k];
+  };
   constexpr double near = 1e-9;  // radians; rounded angles are within 1e-12
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     const double target = pieces[k].begin + 0.5 * two_pi;
     const std::size_t holding = interval_at(pieces, target);
     const auto apart = [&](std::size_t j) { return std::fabs(std::remainder(pieces[j].begin - target, two_pi)); };
-    std::size_t nearest = holding;
-    if (apart((holding + 1) % pieces.size()) < apart(holding)) nearest = (holding + 1) % pieces.size();
-    if (nearest != k && apart(nearest) <= near) pieces[k].opposite = {nearest, side_of_opposite(k, nearest)};
+    const std::size_t nearest = apart((holding + 1) % count) < apart(holding) ? (holding + 1) % count : holding;
+    if (nearest == k || apart(nearest) > near) continue;
+    // The side of -u from w: the sign of -cross(w, u).
+    const Rational_point& u = begin_vector(k);
+    const Rational_point& w = begin_vector(nearest);
+    pieces[k].opposite = {nearest, sgn(w.y * u.x - w.x * u.y)};
+  }
+  // The crossings there, in doubles where the ray meets the edge at a
+  // healthy angle (as on a centrally symmetric part with C a hair off its
+  // centre, where every begin has one all but opposite: exact crossings made
+  // the build of a 10^5-vertex ellipse 2.3 s instead of 0.3), exactly where
+  // it is almost edge-on.
+  constexpr double edge_on = 1e-3;  // the sine of the angle between ray and edge
+  for (std::size_t k = 0; k < count; ++k) {
+    Radial_piece::Opposite& opposite = pieces[k].opposite;
+    if (opposite.piece == no_piece || opposite.side == 0) continue;
+    opposite.holding = opposite.side > 0 ? opposite.piece : (opposite.piece + count - 1) % count;
+    const Radial_piece& holding = pieces[opposite.holding];
+    if (holding.edge == no_edge) continue;  // (distance 0: C itself)
+    const Plane_vector along{-pieces[k].begin_direction.x, -pieces[k].begin_direction.y};
+    const double length = std::hypot(along.x, along.y);
+    if ((along.x * holding.normal.x + along.y * holding.normal.y) / length > edge_on) {
+      opposite.distance = radial_distance(holding, along);
+      continue;
+    }
+    const Rational_point& u = begin_vector(k);
+    const Rational_point& a = vertices[holding.edge];
+    const Rational_point& b = vertices[(holding.edge + 1) % n];
+    // C + t (-u) on the line through a and b: t = det(a - C, b - a) / det(-u, b - a).
+    const Rational ex = b.x - a.x, ey = b.y - a.y;
+    const Rational t = ((a.x - center.x) * ey - (a.y - center.y) * ex) / (u.y * ex - u.x * ey);
+    opposite.distance = t.get_d() * length;
   }
 }
 
@@ -200,7 +241,9 @@ Star_hull build_star_hull(const Part& part) {
     return radial_distance(piece, approximate(event_vector[k]));
   };
   Star_hull hull;
-  std::vector<std::size_t> begin_event;  // each piece's
+  hull.pieces.reserve(events);
+  std::vector<std::size_t> begin_vertex;  // a vertex in the direction of each piece's begin
+  begin_vertex.reserve(events);
   for (std::size_t k = 0; k < events; ++k) {
     double begin = event_angle[k];
     double end = k + 1 < events ? event_angle[k + 1] : event_angle[0] + two_pi;
@@ -231,7 +274,7 @@ Star_hull build_star_hull(const Part& part) {
     }
     piece.at_begin = at_event(piece, k);
     hull.pieces.push_back(piece);
-    begin_event.push_back(k);
+    begin_vertex.push_back(event_vertex[k]);
   }
   hull.pieces.back().at_end = at_event(hull.pieces.back(), 0);
   if (hull.pieces.size() > 1 && hull.pieces.front().edge == hull.pieces.back().edge &&
@@ -241,56 +284,11 @@ Star_hull build_star_hull(const Part& part) {
     front.begin = back.begin - two_pi;
     front.begin_direction = back.begin_direction;
     front.at_begin = back.at_begin;
-    begin_event.front() = begin_event.back();
+    begin_vertex.front() = begin_vertex.back();
     hull.pieces.pop_back();
-    begin_event.pop_back();
+    begin_vertex.pop_back();
   }
-  // (In plain rationals, not the lazy kernel: on centrally symmetric parts
-  // every begin has one exactly opposite, where the lazy kernel's filter
-  // fails and its exact evaluation made the build of a 10^5-vertex ellipse
-  // four times as slow.)
-  const Rational_point& center = part.center_of_mass();
-  std::vector<std::optional<Rational_point>> begin_from_c(hull.pieces.size());  // made once, where needed
-  const auto begin_vector = [&](std::size_t k) -> const Rational_point& {
-    if (!begin_from_c[k]) {
-      const Rational_point& v = vertices[event_vertex[begin_event[k]]];
-      begin_from_c[k] = Rational_point{v.x - center.x, v.y - center.y};
-    }
-    return *begin_from_c[k];
-  };
-  link_opposite_begins(hull, [&](std::size_t a, std::size_t b) {
-    const Rational_point& u = begin_vector(a);
-    const Rational_point& w = begin_vector(b);
-    // The side of -u from w: the sign of -cross(w, u).
-    return sgn(w.y * u.x - w.x * u.y);
-  });
-  // The crossings there, in doubles where the ray meets the edge at a
-  // healthy angle (as on a centrally symmetric part with C a hair off its
-  // centre, where every begin has one all but opposite: the exact crossings
-  // made the build of a 10^5-vertex ellipse 2.3 s instead of 0.3), exactly,
-  // in plain rationals, where it is almost edge-on.
-  constexpr double edge_on = 1e-3;  // the sine of the angle between ray and edge
-  const std::size_t count = hull.pieces.size();
-  for (std::size_t k = 0; k < count; ++k) {
-    Radial_piece::Opposite& near = hull.pieces[k].opposite;
-    if (near.piece == no_piece || near.side == 0) continue;
-    near.holding = near.side > 0 ? near.piece : (near.piece + count - 1) % count;
-    const Radial_piece& holding = hull.pieces[near.holding];
-    if (holding.edge == none) continue;  // (distance 0: C itself)
-    const Plane_vector along{-hull.pieces[k].begin_direction.x, -hull.pieces[k].begin_direction.y};
-    const double length = std::hypot(along.x, along.y);
-    if ((along.x * holding.normal.x + along.y * holding.normal.y) / length > edge_on) {
-      near.distance = radial_distance(holding, along);
-      continue;
-    }
-    const Rational_point& u = begin_vector(k);
-    const Rational_point& a = vertices[holding.edge];
-    const Rational_point& b = vertices[(holding.edge + 1) % n];
-    // C + t (-u) on the line through a and b: t = det(a - C, b - a) / det(-u, b - a).
-    const Rational ex = b.x - a.x, ey = b.y - a.y;
-    const Rational t = ((a.x - center.x) * ey - (a.y - center.y) * ex) / (u.y * ex - u.x * ey);
-    near.distance = t.get_d() * length;
-  }
+  link_opposite_begins(hull, vertices, part.center_of_mass(), begin_vertex);
 
   return hull;
 }

@@ -642,7 +642,7 @@ Safe_width safe_width(const Cone_index& index, double alpha, const Evaluation_sh
         const double at = std::clamp(crossing, lower, upper);
         const double from_c = c.ahead_at(at), from_d = d.ahead_at(at);
         const bool c_steeper = c.k * from_c * from_c > d.k * from_d * from_d;
-        offer_inside(crossing, c.cone, {g, growing[b], c_steeper ? from_d : from_c});
+        offer_at(at, c.cone, {g, growing[b], c_steeper ? from_d : from_c});
       }
     }
   }

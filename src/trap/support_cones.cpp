@@ -12,11 +12,11 @@ constexpr double pi = 3.14159265358979323846264338327950;
 constexpr double two_pi = 2 * pi;
 
 // The distance from C along a break's direction (at `angle`) to `piece`'s
-// edge. Where the piece was picked by a rounded angle for a cone narrower
-// than rounding, the direction can miss its edge (C on the edge's line to
-// rounding gives 0 / 0): a crossing that is not finite, or nearer C than
-// the edge's line or farther than both the piece's ends, is replaced by the
-// piece's own end nearest in angle.
+// edge. On a cone narrower than rounding, the break's rounded direction can
+// miss its piece's edge (C on the edge's line to rounding gives 0 / 0): a
+// crossing that is not finite, or nearer C than the edge's line or farther
+// than both the piece's ends, is replaced by the piece's own end nearest in
+// angle.
 double end_distance(const Radial_piece& piece, const Plane_vector& direction, double angle) {
   const double crossing = radial_distance(piece, direction);
   constexpr double room = 1e-9;

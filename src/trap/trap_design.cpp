@@ -384,20 +384,24 @@ void check_proportions(const Part& part, const std::vector<std::array<double, 2>
 // its hull (such a part all but balances on that hull edge's end), and of a
 // gear with C 1e-17 off its radial edges' lines, an internal error; and
 // there F_safe grows with the square root of that distance. The distance is
-// taken from the coordinates rounded once (the exact differences from C, as
-// the check takes them, cost 10% of a design at 10^5 vertices), and exactly
-// where that is within its rounding of the limit. `points` close into a
-// ring of edges; `edge_name(i)` names the edge from point i to the next.
+// taken from the coordinates rounded once, each once (8 ms at 10^5 vertices;
+// the exact differences from C, as the check takes them, cost some 20 ms
+// more), and exactly where that is within its rounding of the limit.
+// `points` close into a ring of edges; `edge_name(i)` names the edge from
+// point i to the next.
 template <class Edge_name>
 void check_clear_of_lines(const Part& part, const std::vector<Rational_point>& points, const Edge_name& edge_name) {
   const double least = min_line_distance * part.diameter();
   const Rational_point& c = part.center_of_mass();
   const double cx = c.x.get_d(), cy = c.y.get_d();
   const std::size_t n = points.size();
+  std::vector<std::array<double, 2>> rounded(n);
+  for (std::size_t i = 0; i < n; ++i) rounded[i] = {points[i].x.get_d(), points[i].y.get_d()};
   for (std::size_t i = 0; i < n; ++i) {
     const Rational_point& p = points[i];
     const Rational_point& q = points[(i + 1) % n];
-    const double px = p.x.get_d(), py = p.y.get_d(), qx = q.x.get_d(), qy = q.y.get_d();
+    const auto [px, py] = rounded[i];
+    const auto [qx, qy] = rounded[(i + 1) % n];
     const double ax = px - cx, ay = py - cy, ex = qx - px, ey = qy - py, length = std::hypot(ex, ey);
     // (Each rounding moves a point by a few units in the last place of the
     // largest coordinate; the distance by that, and by that over the edge's

@@ -248,9 +248,13 @@ std::string trap_design_text(const Part& part, const Push_function& push, const 
     if (tight_width)
       out << " g within +-" << decimal(t.width_tolerance(), width_digits) << " ("
           << decimal(percent, tolerance_digits(percent, 1)) << "% of the part's diameter)";
-    out << ", finer than a machined cut can be relied on to hold (0.1 degree, 0.1% of the diameter): the safe "
-           "widths of orientation "
-        << design.preferred << " and another all but tie\n";
+    out << ", finer than a machined cut can be relied on to hold (0.1 degree, 0.1% of the diameter): ";
+    // (g's range is the gap between the fed orientation's safe width and the
+    // next; phi's alone narrows where the safe widths change fast with phi.)
+    if (tight_width)
+      out << "the safe widths of orientation " << design.preferred << " and another all but tie\n";
+    else
+      out << "the safe widths change fast with the cut's angle\n";
   }
   if (!design.physical_disagreements.empty())
     out << "warning: under the physical rule (center of mass over the track-borne part's hull), "

@@ -29,6 +29,16 @@ namespace {
 constexpr std::uint64_t seed = 20261213;
 constexpr double degree = 3.14159265358979323846 / 180;
 
+// F_safe's `width` at alpha (degrees) lies within the sweep's bounds there,
+// to `slack` (the caller's INFO names the case).
+void check_within_sweep(const trap_check::Outline& sweep, double alpha, double width, double slack) {
+  const trap_check::Width_bounds bounds =
+      trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
+  INFO("F_safe " << std::setprecision(17) << width << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
+  CHECK(width >= bounds.lower - slack);
+  CHECK(width <= bounds.upper + slack);
+}
+
 }  // namespace
 
 TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][property]") {
@@ -43,12 +53,8 @@ TEST_CASE("F_safe lies within the sweep's bounds on random parts", "[trap][prope
     for (int k = 0; k < 10; ++k) {
       const double alpha = 360 * uniform_unit(rng);
       const double width = safe(alpha);
-      const trap_check::Width_bounds bounds =
-          trap_check::sweep_safe_width(outline, alpha * degree, trap_check::Safety_rule::support_segment);
-      INFO(t.description << " at alpha " << alpha << ": F_safe " << width << ", sweep [" << bounds.lower << ", "
-                         << bounds.upper << "]");
-      CHECK(width >= bounds.lower - slack);
-      CHECK(width <= bounds.upper + slack);
+      INFO(t.description << " at alpha " << alpha);
+      check_within_sweep(outline, alpha, width, slack);
     }
   }
 }
@@ -76,11 +82,8 @@ TEST_CASE("F_safe lies within the sweep's bounds on a sawtooth with many vertice
   for (int k = 0; k < 90; ++k) {
     const double alpha = 2.0 * k + 0.37;
     const double width = safe(alpha);
-    const trap_check::Width_bounds bounds =
-        trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
-    INFO("alpha " << alpha << ": F_safe " << width << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
-    CHECK(width >= bounds.lower - slack);
-    CHECK(width <= bounds.upper + slack);
+    INFO("alpha " << alpha);
+    check_within_sweep(sweep, alpha, width, slack);
   }
 }
 
@@ -109,12 +112,8 @@ TEST_CASE("F_safe of long thin parts lies within the sweep's bounds to 1e-12 of 
     for (int k = 0; k < 100; ++k) {
       const double alpha = 180 * uniform_unit(rng);
       const double width = safe(alpha);
-      const trap_check::Width_bounds bounds =
-          trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
-      INFO("drawn out " << aspect << " times, at alpha " << std::setprecision(17) << alpha << ": F_safe " << width
-                        << ", sweep [" << bounds.lower << ", " << bounds.upper << "]");
-      CHECK(width >= bounds.lower - slack);
-      CHECK(width <= bounds.upper + slack);
+      INFO("drawn out " << aspect << " times, at alpha " << std::setprecision(17) << alpha);
+      check_within_sweep(sweep, alpha, width, slack);
     }
   }
 }
@@ -287,12 +286,8 @@ TEST_CASE("F_safe of a review's parts with ill-conditioned cone ends lies within
     for (int k = 0; k < 720; ++k) {
       const double alpha = 0.25 * k + 0.1;
       const double width = safe(alpha);
-      const trap_check::Width_bounds bounds =
-          trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
-      INFO(c.file << " at alpha " << std::setprecision(17) << alpha << ": F_safe " << width << ", sweep ["
-                  << bounds.lower << ", " << bounds.upper << "]");
-      CHECK(width >= bounds.lower - slack);
-      CHECK(width <= bounds.upper + slack);
+      INFO(c.file << " at alpha " << std::setprecision(17) << alpha);
+      check_within_sweep(sweep, alpha, width, slack);
     }
   }
 }
@@ -334,13 +329,7 @@ TEST_CASE("F_safe where C lies a hair above an edge agrees with the sweep and va
                    << ": F_safe " << width);
         if (digits == 60) limit.push_back(width);
         if (digits >= 30) CHECK(std::fabs(width - limit[static_cast<std::size_t>(k)]) <= slack);
-        if (turns == 0) {
-          const trap_check::Width_bounds bounds =
-              trap_check::sweep_safe_width(sweep, alpha * degree, trap_check::Safety_rule::support_segment);
-          INFO("sweep [" << bounds.lower << ", " << bounds.upper << "]");
-          CHECK(width >= bounds.lower - slack);
-          CHECK(width <= bounds.upper + slack);
-        }
+        if (turns == 0) check_within_sweep(sweep, alpha, width, slack);
       }
     }
   }
